@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.25)
+project(shadelab VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(SHADELAB_BUILD_TESTS "Build the GoogleTest suites" ON)
+
+include(cmake/Dependencies.cmake)
+include(cmake/Warnings.cmake)
+include(cmake/ImplementationModule.cmake)
+
+# Where the executables look for exercises/, solutions/ and the built modules.
+set(SHADELAB_SOURCE_ROOT "${CMAKE_CURRENT_SOURCE_DIR}")
+
+add_subdirectory(framework)
+add_subdirectory(exercises)
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/solutions/CMakeLists.txt")
+  add_subdirectory(solutions)
+endif()
+add_subdirectory(grader)
+
+if(SHADELAB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,140 @@
+// Framework internals: students need not read this.
+// The scene model: what one JSON scene file describes. Every field has the GL 2.1
+// default (shared/reference/gl-numerics.md §1.6) so a scene file may omit it.
+#pragma once
+
+#include "shadelab/api/ex01_color.h"
+#include "shadelab/api/mesh.h"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace shadelab {
+
+enum class Pipeline {
+  Gl,       // the student's GL-track code draws; Mesa shades
+  Gouraud,  // the student's C++ shades per vertex; GL interpolates
+  Phong,    // the framework rasterizes a G-buffer; the student's C++ shades per pixel
+};
+
+enum class Visibility { Public, Hidden };
+
+struct Camera {
+  enum class Projection { Orthographic, Perspective };
+  Projection projection = Projection::Orthographic;
+  // Orthographic: the glOrtho box. The default, glOrtho(-1,1,-1,1,-1,1), keeps x and y
+  // as GL's identity projection would and flips z, so nearer objects win the depth test.
+  float left = -1, right = 1, bottom = -1, top = 1;
+  // Perspective: gluPerspective's vertical field of view in degrees.
+  float fovy = 45;
+  float aspect = 1;  // width / height of the image; loadScene sets it from the scene's size
+  float near = -1, far = 1;  // ortho default (identity); perspective default 0.1/100
+  // gluLookAt; the default leaves the modelview at identity.
+  Vec3 eye{0, 0, 0}, target{0, 0, -1}, up{0, 1, 0};
+
+  Mat4 projectionMatrix() const;
+  Mat4 viewMatrix() const;
+};
+
+// Applied as glTranslate(translate) * glRotate(rotate) * glScale(scale).
+struct Transform {
+  Vec3 translate{0, 0, 0};
+  float rotate_degrees = 0;
+  Vec3 rotate_axis{0, 0, 1};
+  Vec3 scale{1, 1, 1};
+
+  Mat4 matrix() const;
+};
+
+struct Material {
+  Color4 ambient{0.2f, 0.2f, 0.2f, 1};
+  Color4 diffuse{0.8f, 0.8f, 0.8f, 1};
+  Color4 specular{0, 0, 0, 1};
+  Color4 emission{0, 0, 0, 1};
+  float shininess = 0;  // [0,128]
+};
+
+struct Light {
+  Vec4 position{0, 0, 1, 0};  // w = 0: directional; eye space after the camera's view
+  Color4 ambient{0, 0, 0, 1};
+  Color4 diffuse{0, 0, 0, 1};   // loadScene sets LIGHT0's to 1 when omitted, as GL does
+  Color4 specular{0, 0, 0, 1};  // likewise
+  Vec3 spot_direction{0, 0, -1};
+  float spot_exponent = 0;  // [0,128]
+  float spot_cutoff = 180;  // [0,90] or 180
+  float constant_attenuation = 1, linear_attenuation = 0, quadratic_attenuation = 0;  // >= 0
+};
+
+struct LightModel {
+  Color4 ambient{0.2f, 0.2f, 0.2f, 1};
+  bool local_viewer = false;
+  bool two_side = false;
+};
+
+// Which of the student's GL-track functions draws an object in the `gl` pipeline.
+enum class GlDraw {
+  Parallelogram,   // ex01::drawParallelogram(object color)
+  ColoredMesh3f,   // ex01::drawColoredMesh3f(mesh)
+  ColoredMesh3ub,  // ex01::drawColoredMesh3ub(mesh)
+};
+
+struct Object {
+  std::string mesh_description;  // e.g. "sphere 16x32" or "teapot.obj", for reports
+  Mesh mesh;                     // generated or loaded by loadScene
+  Transform transform;
+  Material material;
+  Color4 color{1, 1, 1, 1};  // the object's single color (glColor), when it has no per-vertex colors
+  GlDraw draw = GlDraw::ColoredMesh3f;
+};
+
+struct Tolerance {
+  int channel_threshold = 1;      // max |actual - expected| per channel, in 8-bit steps
+  double max_failing_fraction = 0;  // share of pixels allowed above the threshold
+};
+
+struct Grading {
+  double points = 1;
+  Tolerance tolerance;
+  Visibility visibility = Visibility::Public;
+};
+
+struct Scene {
+  std::filesystem::path file;   // the JSON file it was loaded from
+  std::string name;             // file stem, e.g. "parallelogram_red"
+  std::string exercise;         // folder name, e.g. "01_color"
+  std::string title;            // one line for reports
+  std::string description;      // what the scene checks, for students
+  int width = 256, height = 256;
+  Pipeline pipeline = Pipeline::Gl;
+  ex01::ShadeModel shade_model = ex01::ShadeModel::Smooth;
+  Color4 background{0, 0, 0, 1};
+  Camera camera;
+  std::vector<Object> objects;
+  bool lighting = false;
+  std::vector<Light> lights;  // at most 8, in GL_LIGHT0.. order
+  LightModel light_model;
+  Grading grading;
+
+  std::string id() const { return exercise + "/" + name; }
+};
+
+// A problem with a scene file: where it is and what to do about it.
+class SceneError : public std::runtime_error {
+ public:
+  SceneError(std::filesystem::path file, int line, int column, const std::string& message);
+  const std::filesystem::path& file() const { return file_; }
+  int line() const { return line_; }
+  int column() const { return column_; }
+
+ private:
+  std::filesystem::path file_;
+  int line_, column_;
+};
+
+// Loads and validates one scene file. `exercise` defaults to the name of the
+// folder above scenes/. Throws SceneError.
+Scene loadScene(const std::filesystem::path& file);
+
+}  // namespace shadelab

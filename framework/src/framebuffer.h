@@ -1,0 +1,36 @@
+// Framework internals: students need not read this.
+// An off-screen framebuffer with N color targets of one format and a depth buffer.
+#pragma once
+
+#include "shadelab/gl_api.h"
+#include "shadelab/image.h"
+
+#include <vector>
+
+namespace shadelab::detail {
+
+class Framebuffer {
+ public:
+  Framebuffer(const GlApi& gl, int width, int height, GLenum color_format, int color_targets);
+  ~Framebuffer();
+  Framebuffer(const Framebuffer&) = delete;
+  Framebuffer& operator=(const Framebuffer&) = delete;
+
+  // Reads target `index` as RGBA floats, row 0 at the top. 8-bit targets are
+  // read as bytes, so values are exactly k/255.
+  Image read(int index) const;
+
+ private:
+  const GlApi& gl_;
+  int width_, height_;
+  GLenum format_;
+  GLuint fbo_ = 0, depth_ = 0;
+  std::vector<GLuint> colors_;
+};
+
+// Throws GlError if the context has an error flag set, naming `where`.
+void checkGl(const GlApi& gl, const char* where);
+// Drains the error flags into readable names (GL_INVALID_ENUM, ...).
+std::vector<std::string> drainGlErrors(const GlApi& gl);
+
+}  // namespace shadelab::detail

@@ -1,0 +1,48 @@
+// Framework internals: students need not read this.
+// The phong pipeline's first half: GL rasterizes every object's triangles into
+// float targets (eye-space position, normal, barycentric weights, uv), which are
+// read back so that the student's C++ can shade each pixel.
+#pragma once
+
+#include "shadelab/gl_api.h"
+#include "shadelab/image.h"
+#include "shadelab/scene.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace shadelab::detail {
+
+// One rasterized triangle: which source primitive of the mesh it came from and
+// its three mesh vertex indices, in the order its barycentric weights refer to.
+struct GTriangle {
+  std::uint32_t primitive;
+  std::array<std::uint32_t, 3> vertices;
+};
+
+// Splits a mesh's primitives into triangles the way Mesa does for glBegin:
+// quads (v0 v1 v2 v3) into (v0 v1 v3) and (v1 v2 v3), polygons into a fan
+// around v0. The split decides how smooth colors interpolate inside a quad.
+std::vector<GTriangle> triangulate(const Mesh& mesh);
+
+struct GBufferSample {
+  int object = -1;    // index into scene.objects, -1 = background
+  int triangle = -1;  // index into triangles[object]
+  Vec3 eye_position{0};
+  Vec3 eye_normal{0};  // interpolated, not normalized
+  Vec3 weights{0};     // perspective-correct barycentric weights
+  Vec2 uv{0};
+};
+
+struct GBuffer {
+  int width = 0, height = 0;
+  std::vector<std::vector<GTriangle>> triangles;  // per object
+  Image position_object, normal_triangle, weights, uv;
+
+  GBufferSample sample(int x, int y) const;  // row 0 at the top
+};
+
+GBuffer rasterizeGBuffer(const GlApi& gl, const Scene& scene);
+
+}  // namespace shadelab::detail

@@ -1,0 +1,44 @@
+// Framework internals: students need not read this.
+#include "shadelab/implementation.h"
+
+#include "shadelab/gl_context.h"
+#include "shadelab/module/abi.h"
+
+#include <dlfcn.h>
+
+namespace shadelab {
+
+std::unique_ptr<Implementation> Implementation::load(const std::filesystem::path& module) {
+  if (!std::filesystem::exists(module))
+    throw ImplementationError(module.string() +
+                              ": no such module. Build it first: cmake --build build");
+  preloadGlLibrary();
+  std::unique_ptr<Implementation> impl(new Implementation);
+  impl->path_ = module;
+  impl->handle_ = dlopen(module.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (impl->handle_ == nullptr)
+    throw ImplementationError(module.string() + ": cannot load module: " + dlerror());
+  auto abi = reinterpret_cast<int (*)()>(dlsym(impl->handle_, "shadelab_module_abi"));
+  if (abi == nullptr || abi() != SHADELAB_MODULE_ABI)
+    throw ImplementationError(module.string() +
+                              ": built against other shadelab headers; rebuild it (cmake --build build)");
+  auto ex01 = reinterpret_cast<const Ex01Table* (*)()>(dlsym(impl->handle_, "shadelab_ex01_table"));
+  if (ex01 == nullptr)
+    throw ImplementationError(module.string() + ": has no exercise-01 table (shadelab_ex01_table)");
+  impl->ex01_ = ex01();
+  return impl;
+}
+
+Implementation::~Implementation() {
+  // The module stays mapped: objects it created (exception types, statics) may
+  // still be referenced, and unloading buys nothing in a short-lived process.
+}
+
+std::filesystem::path resolveImplementation(const std::string& name_or_path,
+                                            const std::filesystem::path& modules_dir) {
+  if (name_or_path == "exercises" || name_or_path == "solutions")
+    return modules_dir / ("shadelab_" + name_or_path + ".so");
+  return std::filesystem::absolute(name_or_path);
+}
+
+}  // namespace shadelab

@@ -1,0 +1,48 @@
+// Framework internals: students need not read this.
+#include "framebuffer.h"
+#include "pipelines.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+namespace shadelab::detail {
+
+namespace {
+void drawObject(const Ex01Table& ex, const Object& object) {
+  switch (object.draw) {
+    case GlDraw::Parallelogram: {
+      const float rgb[3] = {object.color.r, object.color.g, object.color.b};
+      ex.drawParallelogram(rgb);
+      break;
+    }
+    case GlDraw::ColoredMesh3f: ex.drawColoredMesh3f(object.mesh); break;
+    case GlDraw::ColoredMesh3ub: ex.drawColoredMesh3ub(object.mesh); break;
+  }
+}
+}  // namespace
+
+Image renderGlPipeline(const GlApi& gl, const Scene& scene, const Implementation& impl,
+                       std::vector<std::string>& gl_errors) {
+  Framebuffer fb(gl, scene.width, scene.height, GL_RGBA8, 1);
+  const Color4 bg = scene.background;
+  gl.glClearColor(bg.r, bg.g, bg.b, bg.a);
+  gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl.glEnable(GL_DEPTH_TEST);
+  gl.glDepthFunc(GL_LEQUAL);
+  gl.glMatrixMode(GL_PROJECTION);
+  gl.glLoadMatrixf(glm::value_ptr(scene.camera.projectionMatrix()));
+  gl.glMatrixMode(GL_MODELVIEW);
+  // Smooth is GL's default; only a flat scene needs the student's glShadeModel.
+  if (scene.shade_model == ex01::ShadeModel::Flat) impl.ex01().setShadeModel(ex01::ShadeModel::Flat);
+  const Mat4 view = scene.camera.viewMatrix();
+  for (const Object& object : scene.objects) {
+    gl.glMatrixMode(GL_MODELVIEW);
+    gl.glLoadMatrixf(glm::value_ptr(view * object.transform.matrix()));
+    gl.glColor4f(object.color.r, object.color.g, object.color.b, object.color.a);
+    drawObject(impl.ex01(), object);
+  }
+  gl.glFinish();
+  gl_errors = drainGlErrors(gl);
+  return fb.read(0);
+}
+
+}  // namespace shadelab::detail

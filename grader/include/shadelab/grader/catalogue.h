@@ -1,0 +1,34 @@
+// Where scenes and their reference images live, and what each scene needs.
+//   exercises/NN_name/scenes/*.json  public scenes; refs in exercises/NN_name/refs/
+//   solutions/NN_name/scenes/*.json  held-out scenes; refs in solutions/NN_name/refs/
+// Adding a scene = adding a JSON file there and running `shadelab refs update`.
+#pragma once
+
+#include "shadelab/scene.h"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace shadelab::grader {
+
+struct SceneEntry {
+  std::filesystem::path file;
+  std::filesystem::path reference;  // the PNG it is graded against
+  std::string exercise, name;
+  Visibility visibility = Visibility::Public;
+  std::string id() const { return exercise + "/" + name; }
+};
+
+// All scene files under `root`, sorted by id. Held-out ones only if asked.
+std::vector<SceneEntry> discoverScenes(const std::filesystem::path& root, bool include_held_out);
+
+// Keeps the entries whose id, exercise or name matches one of the shell-style
+// patterns (all entries when `patterns` is empty).
+std::vector<SceneEntry> filterScenes(const std::vector<SceneEntry>& entries,
+                                     const std::vector<std::string>& patterns);
+
+// The student functions a scene calls, with their tags, e.g. "EX1.1 drawParallelogram".
+std::vector<std::string> requiredFunctions(const Scene& scene);
+
+}  // namespace shadelab::grader

@@ -1,0 +1,76 @@
+#include "shadelab/grader/catalogue.h"
+
+#include <fnmatch.h>
+
+#include <algorithm>
+#include <set>
+
+namespace shadelab::grader {
+
+namespace fs = std::filesystem;
+
+namespace {
+void collect(const fs::path& tree, Visibility visibility, std::vector<SceneEntry>& out) {
+  if (!fs::is_directory(tree)) return;
+  for (const auto& exercise : fs::directory_iterator(tree)) {
+    const fs::path scenes = exercise.path() / "scenes";
+    if (!fs::is_directory(scenes)) continue;
+    for (const auto& file : fs::directory_iterator(scenes)) {
+      if (file.path().extension() != ".json") continue;
+      SceneEntry e;
+      e.file = file.path();
+      e.exercise = exercise.path().filename().string();
+      e.name = file.path().stem().string();
+      e.reference = exercise.path() / "refs" / (e.name + ".png");
+      e.visibility = visibility;
+      out.push_back(std::move(e));
+    }
+  }
+}
+}  // namespace
+
+std::vector<SceneEntry> discoverScenes(const fs::path& root, bool include_held_out) {
+  std::vector<SceneEntry> entries;
+  collect(root / "exercises", Visibility::Public, entries);
+  if (include_held_out) collect(root / "solutions", Visibility::Hidden, entries);
+  std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.id() < b.id(); });
+  return entries;
+}
+
+std::vector<SceneEntry> filterScenes(const std::vector<SceneEntry>& entries,
+                                     const std::vector<std::string>& patterns) {
+  if (patterns.empty()) return entries;
+  std::vector<SceneEntry> kept;
+  for (const auto& e : entries)
+    for (const auto& p : patterns)
+      if (fnmatch(p.c_str(), e.id().c_str(), 0) == 0 || fnmatch(p.c_str(), e.name.c_str(), 0) == 0 ||
+          fnmatch(p.c_str(), e.exercise.c_str(), 0) == 0) {
+        kept.push_back(e);
+        break;
+      }
+  return kept;
+}
+
+std::vector<std::string> requiredFunctions(const Scene& scene) {
+  std::vector<std::string> calls;
+  auto need = [&](const std::string& f) {
+    if (std::find(calls.begin(), calls.end(), f) == calls.end()) calls.push_back(f);
+  };
+  const bool flat = scene.shade_model == ex01::ShadeModel::Flat;
+  if (scene.pipeline == Pipeline::Gl) {
+    if (flat) need("EX1.4 setShadeModel");
+    for (const auto& o : scene.objects) switch (o.draw) {
+        case GlDraw::Parallelogram: need("EX1.1 drawParallelogram"); break;
+        case GlDraw::ColoredMesh3f: need("EX1.2 drawColoredMesh3f"); break;
+        case GlDraw::ColoredMesh3ub:
+          need("EX1.3 drawColoredMesh3ub");
+          need("EX1.5 floatToUnorm8");
+          break;
+      }
+  } else if (scene.pipeline == Pipeline::Phong) {
+    need(flat ? "EX1.7 provokingVertex" : "EX1.8 interpolateSmooth");
+  }
+  return calls;
+}
+
+}  // namespace shadelab::grader

@@ -1,0 +1,113 @@
+#include "shadelab/grader/grade.h"
+
+#include <chrono>
+#include <cstdio>
+#include <optional>
+
+namespace shadelab::grader {
+
+namespace fs = std::filesystem;
+
+const char* toString(Status status) {
+  switch (status) {
+    case Status::Pass: return "pass";
+    case Status::Fail: return "fail";
+    case Status::NotImplemented: return "not implemented";
+    case Status::Error: return "error";
+    case Status::Crash: return "crash";
+    case Status::Timeout: return "timeout";
+    case Status::MissingReference: return "no reference";
+  }
+  return "?";
+}
+
+bool GradeRun::allPassed() const {
+  for (const auto& s : scenes)
+    if (s.status != Status::Pass) return false;
+  return !scenes.empty();
+}
+
+namespace {
+
+Status statusOf(Outcome outcome) {
+  switch (outcome) {
+    case Outcome::Rendered: return Status::Pass;
+    case Outcome::NotImplemented: return Status::NotImplemented;
+    case Outcome::Crashed: return Status::Crash;
+    case Outcome::TimedOut: return Status::Timeout;
+    case Outcome::StudentError:
+    case Outcome::FrameworkError: return Status::Error;
+  }
+  return Status::Error;
+}
+
+std::string describe(const Comparison& c, const Tolerance& t) {
+  if (!c.same_size) return "the image has the wrong size";
+  char text[256];
+  std::snprintf(text, sizeof text, "%ld pixels (%.3f%%) differ by more than %d/255 (allowed %.3f%%); max error %d/255",
+                c.failing_pixels, 100 * c.failing_fraction, t.channel_threshold, 100 * t.max_failing_fraction,
+                c.max_error);
+  return text;
+}
+
+void writeImages(SceneGrade& g, const Image& actual, const Image* expected, const fs::path& report_dir) {
+  const fs::path base = report_dir / g.entry.exercise / g.entry.name;
+  g.files["actual"] = base.string() + ".actual.png";
+  writeImage(g.files["actual"], actual);
+  if (expected == nullptr || g.status == Status::Pass) return;
+  g.files["expected"] = base.string() + ".expected.png";
+  writeImage(g.files["expected"], *expected);
+  g.files["difference"] = base.string() + ".difference.png";
+  writeImage(g.files["difference"], differenceImage(actual, *expected));
+}
+
+}  // namespace
+
+GradeRun grade(const GradeOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  GradeRun run;
+  run.implementation = options.implementation;
+  const auto entries = filterScenes(discoverScenes(options.root, options.include_held_out), options.patterns);
+  std::vector<Scene> scenes;
+  for (const auto& e : entries) scenes.push_back(loadScene(e.file));  // a bad scene stops here, before any render
+  std::vector<const Scene*> pointers;
+  for (const auto& s : scenes) pointers.push_back(&s);
+  const auto rendered = renderInWorkers(pointers, options.workers);
+
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const Scene& scene = scenes[i];
+    const WorkerResult& r = rendered[i];
+    SceneGrade g;
+    g.entry = entries[i];
+    g.title = scene.title;
+    g.functions = requiredFunctions(scene);
+    g.max_points = scene.grading.points;
+    g.tolerance = scene.grading.tolerance;
+    g.render_ms = r.render.milliseconds;
+    g.gl = r.render.gl;
+    g.gl_errors = r.render.gl_errors;
+    g.status = statusOf(r.outcome);
+    g.message = r.message;
+    std::optional<Image> expected;
+    if (r.outcome == Outcome::Rendered) {
+      if (!fs::exists(g.entry.reference)) {
+        g.status = Status::MissingReference;
+        g.message = "no reference image " + g.entry.reference.string() + "; run `shadelab refs update`";
+      } else {
+        expected = readImage(g.entry.reference);
+        g.comparison = compareImages(r.render.image, *expected, g.tolerance);
+        g.status = g.comparison.passed ? Status::Pass : Status::Fail;
+        g.message = describe(g.comparison, g.tolerance);
+        if (g.status == Status::Pass) g.points = g.max_points;
+      }
+      if (!options.report_dir.empty()) writeImages(g, r.render.image, expected ? &*expected : nullptr, options.report_dir);
+    }
+    run.points += g.points;
+    run.max_points += g.max_points;
+    run.scenes.push_back(std::move(g));
+  }
+  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return run;
+}
+
+}  // namespace shadelab::grader

@@ -1,0 +1,180 @@
+// The shadelab command line: list, render, grade, refs update|check.
+// Exit codes: 0 success, 1 something did not pass, 2 bad input or usage.
+#include "shadelab/grader/catalogue.h"
+#include "shadelab/grader/grade.h"
+#include "shadelab/grader/refs.h"
+#include "shadelab/grader/report.h"
+
+#include <CLI/CLI.hpp>
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <iostream>
+#include <thread>
+
+namespace fs = std::filesystem;
+using namespace shadelab;
+using namespace shadelab::grader;
+
+namespace {
+
+fs::path executableDir() { return fs::canonical("/proc/self/exe").parent_path(); }
+
+struct Common {
+  std::string root = SHADELAB_SOURCE_ROOT;
+  std::string impl = "exercises";
+  int jobs = std::max(1u, std::thread::hardware_concurrency());
+  double timeout = 20;
+
+  WorkerOptions workers(const std::string& implementation) const {
+    return {resolveImplementation(implementation, executableDir() / "modules"), jobs, timeout};
+  }
+};
+
+void addRoot(CLI::App* cmd, Common& c) {
+  cmd->add_option("--root", c.root, "repository root holding exercises/ and solutions/")->capture_default_str();
+}
+void addWorkers(CLI::App* cmd, Common& c) {
+  cmd->add_option("--jobs,-j", c.jobs, "scenes rendered at once")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--timeout", c.timeout, "seconds a scene may take before it is stopped")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+}
+void addImpl(CLI::App* cmd, Common& c) {
+  cmd->add_option("--impl", c.impl, "exercises (yours), solutions (the reference) or a path to a module .so")
+      ->capture_default_str();
+}
+
+int listCommand(const Common& c, bool json, bool held_out) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& e : discoverScenes(c.root, held_out)) {
+    const Scene s = loadScene(e.file);
+    const auto functions = requiredFunctions(s);
+    if (json) {
+      out.push_back({{"id", e.id()}, {"exercise", e.exercise}, {"title", s.title}, {"points", s.grading.points},
+                     {"visibility", e.visibility == Visibility::Public ? "public" : "hidden"},
+                     {"pipeline", s.pipeline == Pipeline::Gl ? "gl" : s.pipeline == Pipeline::Phong ? "phong" : "gouraud"},
+                     {"functions", functions}, {"file", e.file.string()}});
+    } else {
+      std::cout << e.id() << (e.visibility == Visibility::Hidden ? " [held-out]" : "") << "  (" << s.grading.points
+                << " pt)  " << s.title << "\n    needs:";
+      for (const auto& f : functions) std::cout << " " << f << ";";
+      std::cout << "\n";
+    }
+  }
+  if (json) std::cout << out.dump(2) << "\n";
+  return 0;
+}
+
+// SCENE may be a file or an id such as 01_color/parallelogram.
+fs::path findScene(const Common& c, const std::string& scene) {
+  if (fs::exists(scene)) return scene;
+  for (const auto& e : discoverScenes(c.root, true))
+    if (e.id() == scene || e.name == scene) return e.file;
+  throw SceneError(scene, 0, 0, "no such scene file or scene id; `shadelab list` shows them");
+}
+
+int renderCommand(const Common& c, const std::string& scene_arg, const std::string& output) {
+  const Scene scene = loadScene(findScene(c, scene_arg));
+  const auto results = renderInWorkers({&scene}, c.workers(c.impl));
+  const WorkerResult& r = results.front();
+  if (r.outcome != Outcome::Rendered) {
+    std::cerr << scene.id() << ": " << toString(r.outcome) << ": " << r.message << "\n";
+    return 1;
+  }
+  writeImage(output, r.render.image);
+  std::cout << "wrote " << output << " (" << scene.width << "x" << scene.height << ", " << r.render.milliseconds
+            << " ms, " << r.render.gl.renderer << ")\n";
+  for (const auto& e : r.render.gl_errors) std::cout << "GL reported " << e << " during the student's calls\n";
+  return 0;
+}
+
+int gradeCommand(const Common& c, const std::vector<std::string>& patterns, const std::string& report,
+                 const std::string& json, bool held_out) {
+  GradeOptions options{c.root, c.impl, c.workers(c.impl), patterns, held_out, report};
+  const GradeRun run = grade(options);
+  if (run.scenes.empty()) {
+    std::cerr << "no scene matches";
+    for (const auto& p : patterns) std::cerr << " '" << p << "'";
+    std::cerr << "; `shadelab list` shows them\n";
+    return 2;
+  }
+  printTable(run, std::cout);
+  if (!report.empty()) {
+    writeJsonReport(run, fs::path(report) / "report.json");
+    std::cout << "report: " << (fs::path(report) / "report.json").string() << "\n";
+  }
+  if (!json.empty()) writeJsonReport(run, json);
+  return run.allPassed() ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"shadelab: color, lighting and texture exercises with automated grading"};
+  app.require_subcommand(1);
+  Common common;
+
+  auto* list = app.add_subcommand("list", "exercises and scenes, their points and the functions each needs");
+  bool list_json = false, list_held_out = false;
+  list->add_flag("--json", list_json, "print JSON");
+  list->add_flag("--held-out", list_held_out, "include held-out scenes (instructors)");
+  addRoot(list, common);
+
+  auto* render = app.add_subcommand("render", "render one scene to an image");
+  std::string render_scene, render_out;
+  render->add_option("scene", render_scene, "scene file or id (e.g. 01_color/parallelogram)")->required();
+  render->add_option("-o,--output", render_out, "output image (.png, .exr, ...)")->required();
+  addImpl(render, common);
+  addRoot(render, common);
+  addWorkers(render, common);
+
+  auto* grade_cmd = app.add_subcommand("grade", "render every scene, compare with its reference, score it");
+  std::vector<std::string> patterns;
+  std::string report_dir, json_file;
+  bool held_out = false;
+  grade_cmd->add_option("--scenes", patterns, "only scenes whose id, exercise or name matches (shell patterns)");
+  grade_cmd->add_option("--report", report_dir, "folder for report.json and the images");
+  grade_cmd->add_option("--json", json_file, "also write the JSON record here");
+  grade_cmd->add_flag("--held-out", held_out, "include held-out scenes (instructors)");
+  addImpl(grade_cmd, common);
+  addRoot(grade_cmd, common);
+  addWorkers(grade_cmd, common);
+
+  auto* refs = app.add_subcommand("refs", "reference images, made from the solutions");
+  refs->require_subcommand(1);
+  std::vector<std::string> refs_patterns;
+  auto* refs_update = refs->add_subcommand("update", "regenerate references from the solutions");
+  auto* refs_check = refs->add_subcommand("check", "fail when a stored reference and the solutions disagree");
+  for (auto* cmd : {refs_update, refs_check}) {
+    cmd->add_option("--scenes", refs_patterns, "only these scenes (shell patterns)");
+    addRoot(cmd, common);
+    addWorkers(cmd, common);
+  }
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+
+  try {
+    if (*list) return listCommand(common, list_json, list_held_out);
+    if (*render) return renderCommand(common, render_scene, render_out);
+    if (*grade_cmd) return gradeCommand(common, patterns, report_dir, json_file, held_out);
+    RefsOptions options{common.root, common.workers("solutions"), refs_patterns};
+    if (*refs_update) return updateReferences(options, std::cout);
+    if (*refs_check) return checkReferences(options, std::cout);
+  } catch (const SceneError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const ImageError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+  return 2;
+}

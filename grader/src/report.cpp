@@ -1,0 +1,81 @@
+#include "shadelab/grader/report.h"
+
+#include "shadelab/atomic_file.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace shadelab::grader {
+
+namespace {
+std::string fixed(double v, int digits) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", digits, v);
+  return text;
+}
+
+std::string pad(std::string s, std::size_t width) {
+  if (s.size() < width) s.append(width - s.size(), ' ');
+  return s;
+}
+
+nlohmann::json colorJson(const Color4& c) { return {c.r, c.g, c.b, c.a}; }
+}  // namespace
+
+void printTable(const GradeRun& run, std::ostream& out) {
+  std::size_t id_width = 5;
+  for (const auto& s : run.scenes) id_width = std::max(id_width, s.entry.id().size());
+  out << pad("scene", id_width) << "  " << pad("status", 16) << pad("points", 12) << pad("max err", 9)
+      << pad("failing", 10) << "render ms\n";
+  for (const auto& s : run.scenes) {
+    const bool compared = s.status == Status::Pass || s.status == Status::Fail;
+    out << pad(s.entry.id(), id_width) << "  " << pad(toString(s.status), 16)
+        << pad(fixed(s.points, 1) + "/" + fixed(s.max_points, 1), 12)
+        << pad(compared ? std::to_string(s.comparison.max_error) + "/255" : "-", 9)
+        << pad(compared ? fixed(100 * s.comparison.failing_fraction, 2) + "%" : "-", 10)
+        << (s.status == Status::NotImplemented ? std::string("-") : fixed(s.render_ms, 1)) << "\n";
+    if (s.status != Status::Pass) out << "    " << s.message << "\n";
+    for (const auto& e : s.gl_errors) out << "    GL reported " << e << " during the student's calls\n";
+  }
+  out << "total " << fixed(run.points, 1) << "/" << fixed(run.max_points, 1) << " points, "
+      << std::count_if(run.scenes.begin(), run.scenes.end(), [](const auto& s) { return s.status == Status::Pass; })
+      << "/" << run.scenes.size() << " scenes pass (" << fixed(run.seconds, 2) << " s)";
+  if (!run.scenes.empty() && !run.scenes.front().gl.renderer.empty())
+    out << " on " << run.scenes.front().gl.renderer << " (" << run.scenes.front().gl.backend << ", GL "
+        << run.scenes.front().gl.version << ")";
+  out << "\n";
+}
+
+nlohmann::json toJson(const GradeRun& run) {
+  nlohmann::json scenes = nlohmann::json::array();
+  for (const auto& s : run.scenes) {
+    nlohmann::json worst = nlohmann::json::array();
+    for (const auto& p : s.comparison.worst)
+      worst.push_back({{"x", p.x}, {"y", p.y}, {"error", p.error}, {"actual", colorJson(p.actual)},
+                       {"expected", colorJson(p.expected)}});
+    nlohmann::json files = nlohmann::json::object();
+    for (const auto& [kind, path] : s.files) files[kind] = path.string();
+    scenes.push_back({
+        {"id", s.entry.id()}, {"exercise", s.entry.exercise}, {"name", s.entry.name}, {"title", s.title},
+        {"file", s.entry.file.string()}, {"visibility", s.entry.visibility == Visibility::Public ? "public" : "hidden"},
+        {"functions", s.functions}, {"status", toString(s.status)}, {"message", s.message},
+        {"points", s.points}, {"max_points", s.max_points}, {"render_ms", s.render_ms},
+        {"tolerance", {{"channel_threshold", s.tolerance.channel_threshold},
+                       {"max_failing_fraction", s.tolerance.max_failing_fraction}}},
+        {"metrics", {{"max_error", s.comparison.max_error}, {"rmse", s.comparison.rmse},
+                     {"failing_pixels", s.comparison.failing_pixels},
+                     {"failing_fraction", s.comparison.failing_fraction}}},
+        {"worst_pixels", worst}, {"gl_errors", s.gl_errors}, {"files", files},
+        {"renderer", {{"backend", s.gl.backend}, {"version", s.gl.version}, {"renderer", s.gl.renderer},
+                      {"vendor", s.gl.vendor}}},
+    });
+  }
+  return {{"implementation", run.implementation}, {"points", run.points}, {"max_points", run.max_points},
+          {"seconds", run.seconds}, {"all_passed", run.allPassed()}, {"scenes", scenes}};
+}
+
+void writeJsonReport(const GradeRun& run, const std::filesystem::path& file) {
+  writeFileAtomically(file, toJson(run).dump(2) + "\n");
+}
+
+}  // namespace shadelab::grader

@@ -1,0 +1,71 @@
+// Exercise 01 - Color: reference solution (instructors only).
+#include "shadelab/api/ex01_color.h"
+
+#include <GL/gl.h>
+
+#include <cmath>
+
+namespace shadelab::ex01 {
+
+namespace {
+GLenum beginMode(PrimitiveKind kind) {
+  switch (kind) {
+    case PrimitiveKind::Triangles: return GL_TRIANGLES;
+    case PrimitiveKind::Quads: return GL_QUADS;
+    case PrimitiveKind::Polygon: return GL_POLYGON;
+  }
+  return GL_TRIANGLES;
+}
+}  // namespace
+
+void drawParallelogram(const float color[3]) {
+  glBegin(GL_QUADS);
+  glColor3fv(color);
+  glVertex2f(0.0f, 0.0f);
+  glVertex2f(1.0f, 0.0f);
+  glVertex2f(1.5f, 1.118f);
+  glVertex2f(0.5f, 1.118f);
+  glEnd();
+}
+
+void drawColoredMesh3f(const Mesh& mesh) {
+  glBegin(beginMode(mesh.primitive));
+  for (std::uint32_t i : mesh.indices) {
+    const Color4& c = mesh.colors[i];
+    glColor3f(c.r, c.g, c.b);
+    const Vec3& p = mesh.positions[i];
+    glVertex3f(p.x, p.y, p.z);
+  }
+  glEnd();
+}
+
+void drawColoredMesh3ub(const Mesh& mesh) {
+  glBegin(beginMode(mesh.primitive));
+  for (std::uint32_t i : mesh.indices) {
+    const Color4& c = mesh.colors[i];
+    glColor3ub(floatToUnorm8(c.r), floatToUnorm8(c.g), floatToUnorm8(c.b));
+    const Vec3& p = mesh.positions[i];
+    glVertex3f(p.x, p.y, p.z);
+  }
+  glEnd();
+}
+
+void setShadeModel(ShadeModel model) { glShadeModel(model == ShadeModel::Flat ? GL_FLAT : GL_SMOOTH); }
+
+std::uint8_t floatToUnorm8(float c) {
+  if (!(c > 0.0f)) return 0;  // negative, zero and NaN
+  if (c >= 1.0f) return 255;
+  return static_cast<std::uint8_t>(std::lround(255.0f * c));
+}
+
+float unorm8ToFloat(std::uint8_t b) { return static_cast<float>(b) / 255.0f; }
+
+int provokingVertex(PrimitiveKind kind, int vertexCount) {
+  return kind == PrimitiveKind::Polygon ? 0 : vertexCount - 1;
+}
+
+Color4 interpolateSmooth(const Color4& c0, const Color4& c1, const Color4& c2, const Vec3& weights) {
+  return weights.x * c0 + weights.y * c1 + weights.z * c2;
+}
+
+}  // namespace shadelab::ex01

@@ -1,0 +1,3 @@
+# The reference implementation (instructor only; not in the student kit).
+shadelab_add_implementation(shadelab_solutions
+  01_color/color.cpp)

@@ -1,0 +1,633 @@
+// Framework internals: students need not read this.
+// loadScene: the defaults, the parsing of every field, and every error with its
+// line and column. Each scene is written to a temporary 01_color/scenes/ folder.
+#include "shadelab/scene.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <glm/gtc/matrix_transform.hpp>
+#include <initializer_list>
+#include <ostream>
+#include <random>
+#include <string>
+
+#include "shadelab/meshes.h"
+
+namespace glm {
+// Readable failure messages for GLM values.
+template <length_t L, typename T, qualifier Q>
+void PrintTo(const vec<L, T, Q>& v, std::ostream* os) {
+  *os << "(";
+  for (length_t i = 0; i < L; ++i) *os << (i ? ", " : "") << v[i];
+  *os << ")";
+}
+template <typename T, qualifier Q>
+void PrintTo(const mat<4, 4, T, Q>& m, std::ostream* os) {
+  *os << "[";
+  for (length_t row = 0; row < 4; ++row) {
+    for (length_t col = 0; col < 4; ++col) *os << (col ? " " : row ? "; " : "") << m[col][row];
+  }
+  *os << "]";
+}
+}  // namespace glm
+
+namespace shadelab {
+namespace {
+
+namespace fs = std::filesystem;
+
+class SceneLoader : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::random_device random;
+    root_ = fs::temp_directory_path() /
+            ("shadelab_scene_test_" + std::to_string(random()) + "_" + std::to_string(random()));
+    scenes_ = root_ / "01_color" / "scenes";
+    fs::create_directories(scenes_);
+  }
+  void TearDown() override {
+    std::error_code error;
+    fs::remove_all(root_, error);
+  }
+
+  fs::path write(const std::string& text, const fs::path& relative = "scene.json") const {
+    const fs::path path = scenes_ / relative;
+    fs::create_directories(path.parent_path());
+    std::ofstream(path, std::ios::binary) << text;
+    return path;
+  }
+
+  // Loads `text`; a SceneError fails the test, showing the input.
+  Scene load(const std::string& text) const {
+    try {
+      return loadScene(write(text));
+    } catch (const SceneError& error) {
+      ADD_FAILURE() << "unexpected SceneError: " << error.what() << "\ninput:\n" << text;
+      return Scene{};
+    }
+  }
+
+  struct Failure {
+    int line = -1, column = -1;
+    std::string message;
+  };
+  Failure failure(const std::string& text) const {
+    try {
+      loadScene(write(text));
+    } catch (const SceneError& error) {
+      return {error.line(), error.column(), error.what()};
+    }
+    ADD_FAILURE() << "expected a SceneError, but the scene loaded; input:\n" << text;
+    return {};
+  }
+
+  // Loading `text` must fail at line:column with a message that mentions each of `mentions`.
+  void expectError(const std::string& text, int line, int column,
+                   std::initializer_list<std::string> mentions) const {
+    const Failure f = failure(text);
+    EXPECT_EQ(f.line, line) << "message: " << f.message << "\ninput:\n" << text;
+    EXPECT_EQ(f.column, column) << "message: " << f.message << "\ninput:\n" << text;
+    for (const std::string& mention : mentions) {
+      EXPECT_NE(f.message.find(mention), std::string::npos)
+          << "the message should mention " << mention << "\nmessage: " << f.message << "\ninput:\n"
+          << text;
+    }
+  }
+
+  fs::path root_, scenes_;
+};
+
+// Elementwise within 1e-6 relative: a constant-folded tan() may differ from libm's by an ulp.
+void expectNear(const Mat4& actual, const Mat4& expected) {
+  for (int col = 0; col < 4; ++col) {
+    for (int row = 0; row < 4; ++row) {
+      EXPECT_NEAR(actual[col][row], expected[col][row], 1e-6 * (1 + std::abs(expected[col][row])))
+          << "element [col " << col << "][row " << row << "]";
+    }
+  }
+}
+
+// A scene with one object whose fields are `object_fields`.
+std::string withObject(const std::string& object_fields) {
+  return "{\"objects\": [{" + object_fields + "}]}";
+}
+
+// A scene with one light whose fields are `light_fields`.
+std::string withLight(const std::string& light_fields) { return "{\"lights\": [{" + light_fields + "}]}"; }
+
+// ---- the error type ---------------------------------------------------------------
+
+TEST_F(SceneLoader, ErrorMessageIsFileLineColumn) {
+  const SceneError located("a/b.json", 3, 7, "bad value");
+  EXPECT_STREQ(located.what(), "a/b.json:3:7: error: bad value");
+  EXPECT_EQ(located.file(), fs::path("a/b.json"));
+  EXPECT_EQ(located.line(), 3);
+  EXPECT_EQ(located.column(), 7);
+  EXPECT_STREQ(SceneError("a/b.json", 0, 0, "gone").what(), "a/b.json: error: gone");
+}
+
+TEST_F(SceneLoader, ThrownErrorNamesTheSceneFile) {
+  const fs::path path = write("{\n  \"pipeline\": 3\n}");
+  try {
+    loadScene(path);
+    FAIL() << "expected a SceneError";
+  } catch (const SceneError& error) {
+    EXPECT_EQ(error.file(), path);
+    EXPECT_EQ(std::string(error.what()).rfind(path.string() + ":2:15: error: ", 0), 0u) << error.what();
+  }
+}
+
+TEST_F(SceneLoader, MissingSceneFileHasNoPosition) {
+  const fs::path path = scenes_ / "missing.json";
+  try {
+    loadScene(path);
+    FAIL() << "expected a SceneError";
+  } catch (const SceneError& error) {
+    EXPECT_EQ(error.line(), 0);
+    EXPECT_EQ(std::string(error.what()), path.string() + ": error: no such scene file");
+  }
+}
+
+// ---- defaults -------------------------------------------------------------------
+
+TEST_F(SceneLoader, EmptyObjectGivesGlDefaults) {
+  const Scene s = load("{}");
+  EXPECT_EQ(s.file, scenes_ / "scene.json");
+  EXPECT_EQ(s.name, "scene");
+  EXPECT_EQ(s.exercise, "01_color");
+  EXPECT_EQ(s.id(), "01_color/scene");
+  EXPECT_EQ(s.title, "");
+  EXPECT_EQ(s.description, "");
+  EXPECT_EQ(s.width, 256);
+  EXPECT_EQ(s.height, 256);
+  EXPECT_EQ(s.pipeline, Pipeline::Gl);
+  EXPECT_EQ(s.shade_model, ex01::ShadeModel::Smooth);
+  EXPECT_EQ(s.background, Color4(0, 0, 0, 1));
+
+  EXPECT_EQ(s.camera.projection, Camera::Projection::Orthographic);
+  EXPECT_EQ(s.camera.left, -1);
+  EXPECT_EQ(s.camera.right, 1);
+  EXPECT_EQ(s.camera.bottom, -1);
+  EXPECT_EQ(s.camera.top, 1);
+  EXPECT_EQ(s.camera.near, -1);
+  EXPECT_EQ(s.camera.far, 1);
+  EXPECT_EQ(s.camera.aspect, 1);
+  EXPECT_EQ(s.camera.projectionMatrix(), glm::ortho(-1.0f, 1.0f, -1.0f, 1.0f, -1.0f, 1.0f));
+  EXPECT_EQ(s.camera.viewMatrix(), Mat4(1));
+
+  EXPECT_TRUE(s.objects.empty());
+  EXPECT_FALSE(s.lighting);
+  EXPECT_TRUE(s.lights.empty());
+  EXPECT_EQ(s.light_model.ambient, Color4(0.2f, 0.2f, 0.2f, 1));
+  EXPECT_FALSE(s.light_model.local_viewer);
+  EXPECT_FALSE(s.light_model.two_side);
+
+  EXPECT_EQ(s.grading.points, 1);
+  EXPECT_EQ(s.grading.visibility, Visibility::Public);
+  EXPECT_EQ(s.grading.tolerance.channel_threshold, 1);
+  EXPECT_EQ(s.grading.tolerance.max_failing_fraction, 0);
+}
+
+TEST_F(SceneLoader, ObjectDefaultsAreGlMaterialAndWhite) {
+  const Scene s = load(withObject(R"("mesh": {"kind": "triangle"})"));
+  ASSERT_EQ(s.objects.size(), 1u);
+  const Object& o = s.objects[0];
+  EXPECT_EQ(o.material.ambient, Color4(0.2f, 0.2f, 0.2f, 1));
+  EXPECT_EQ(o.material.diffuse, Color4(0.8f, 0.8f, 0.8f, 1));
+  EXPECT_EQ(o.material.specular, Color4(0, 0, 0, 1));
+  EXPECT_EQ(o.material.emission, Color4(0, 0, 0, 1));
+  EXPECT_EQ(o.material.shininess, 0);
+  EXPECT_EQ(o.color, Color4(1, 1, 1, 1));
+  EXPECT_EQ(o.draw, GlDraw::ColoredMesh3f);
+  EXPECT_EQ(o.transform.matrix(), Mat4(1));
+  EXPECT_EQ(o.mesh.colors, std::vector<Color4>(3, Color4(1, 1, 1, 1)));
+}
+
+TEST_F(SceneLoader, LightZeroAndLightOneDefaultsFollowGl) {
+  const Scene s = load(R"({"lights": [{}, {}]})");
+  EXPECT_TRUE(s.lighting) << "lighting defaults to on when lights are given";
+  ASSERT_EQ(s.lights.size(), 2u);
+  for (const Light& light : s.lights) {
+    EXPECT_EQ(light.position, Vec4(0, 0, 1, 0));
+    EXPECT_EQ(light.ambient, Color4(0, 0, 0, 1));
+    EXPECT_EQ(light.spot_direction, Vec3(0, 0, -1));
+    EXPECT_EQ(light.spot_exponent, 0);
+    EXPECT_EQ(light.spot_cutoff, 180);
+    EXPECT_EQ(light.constant_attenuation, 1);
+    EXPECT_EQ(light.linear_attenuation, 0);
+    EXPECT_EQ(light.quadratic_attenuation, 0);
+  }
+  EXPECT_EQ(s.lights[0].diffuse, Color4(1, 1, 1, 1));
+  EXPECT_EQ(s.lights[0].specular, Color4(1, 1, 1, 1));
+  EXPECT_EQ(s.lights[1].diffuse, Color4(0, 0, 0, 1));
+  EXPECT_EQ(s.lights[1].specular, Color4(0, 0, 0, 1));
+}
+
+TEST_F(SceneLoader, LightingFollowsItsKeyOverTheLights) {
+  EXPECT_FALSE(load(R"({"lighting": false, "lights": [{}]})").lighting);
+  const Scene on = load(R"({"lighting": true})");
+  EXPECT_TRUE(on.lighting);
+  EXPECT_TRUE(on.lights.empty());
+  EXPECT_TRUE(load(R"({"lights": []})").lighting);
+}
+
+// ---- parsing ------------------------------------------------------------------
+
+TEST_F(SceneLoader, ParsesTopLevelFields) {
+  const Scene s = load(R"({
+    "title": "Red parallelogram",
+    "description": "EX1.1 \"in\" red",
+    "size": [320, 200],
+    "pipeline": "phong",
+    "shade_model": "flat",
+    "background": [0.25, 0.5, 0.75]
+  })");
+  EXPECT_EQ(s.title, "Red parallelogram");
+  EXPECT_EQ(s.description, "EX1.1 \"in\" red");
+  EXPECT_EQ(s.width, 320);
+  EXPECT_EQ(s.height, 200);
+  EXPECT_EQ(s.pipeline, Pipeline::Phong);
+  EXPECT_EQ(s.shade_model, ex01::ShadeModel::Flat);
+  EXPECT_EQ(s.background, Color4(0.25f, 0.5f, 0.75f, 1));
+  EXPECT_EQ(load(R"({"pipeline": "gouraud"})").pipeline, Pipeline::Gouraud);
+  EXPECT_EQ(load(R"({"background": [1, 0, 0, 0.5]})").background, Color4(1, 0, 0, 0.5f));
+}
+
+TEST_F(SceneLoader, ExerciseIsTheParentFolderOutsideScenes) {
+  const fs::path path = root_ / "loose" / "my_scene.json";
+  fs::create_directories(path.parent_path());
+  std::ofstream(path) << "{}";
+  const Scene s = loadScene(path);
+  EXPECT_EQ(s.name, "my_scene");
+  EXPECT_EQ(s.exercise, "loose");
+}
+
+TEST_F(SceneLoader, ParsesOrthographicCamera) {
+  const Scene s = load(R"({"camera": {"projection": "orthographic", "left": -2, "right": 3,
+                           "bottom": -4, "top": 5, "near": 0.5, "far": 7}})");
+  EXPECT_EQ(s.camera.projection, Camera::Projection::Orthographic);
+  EXPECT_EQ(s.camera.projectionMatrix(), glm::ortho(-2.0f, 3.0f, -4.0f, 5.0f, 0.5f, 7.0f));
+  EXPECT_EQ(s.camera.viewMatrix(), Mat4(1));
+}
+
+TEST_F(SceneLoader, ParsesPerspectiveCamera) {
+  const Scene s = load(R"({"size": [200, 100],
+    "camera": {"projection": "perspective", "fovy": 60,
+               "eye": [1, 2, 5], "target": [0, 0.5, 0], "up": [0, 1, 0.25]}})");
+  const Camera& c = s.camera;
+  EXPECT_EQ(c.projection, Camera::Projection::Perspective);
+  EXPECT_EQ(c.aspect, 2);
+  EXPECT_EQ(c.near, 0.1f) << "perspective default near";
+  EXPECT_EQ(c.far, 100) << "perspective default far";
+  expectNear(c.projectionMatrix(), glm::perspective(glm::radians(60.0f), 2.0f, 0.1f, 100.0f));
+  EXPECT_EQ(c.viewMatrix(), glm::lookAt(Vec3(1, 2, 5), Vec3(0, 0.5f, 0), Vec3(0, 1, 0.25f)));
+
+  const Scene n = load(R"({"camera": {"projection": "perspective", "near": 2, "far": 9}})");
+  EXPECT_EQ(n.camera.near, 2);
+  EXPECT_EQ(n.camera.far, 9);
+  EXPECT_EQ(n.camera.fovy, 45);
+}
+
+TEST_F(SceneLoader, ParsesObject) {
+  const Scene s = load(withObject(R"(
+    "mesh": {"kind": "triangle"},
+    "transform": {"translate": [1, 2, 3], "rotate": [90, 0, 0, 1], "scale": 2},
+    "material": {"ambient": [0.1, 0.2, 0.3], "diffuse": [0.4, 0.5, 0.6, 0.7],
+                 "specular": [1, 1, 1], "emission": [0, 0.1, 0], "shininess": 32},
+    "color": [1, 0, 0],
+    "draw": "colored_mesh_3ub")"));
+  ASSERT_EQ(s.objects.size(), 1u);
+  const Object& o = s.objects[0];
+  EXPECT_EQ(o.mesh_description, "triangle");
+  EXPECT_EQ(o.mesh.positions, meshes::triangle().positions);
+  EXPECT_EQ(o.transform.translate, Vec3(1, 2, 3));
+  EXPECT_EQ(o.transform.rotate_degrees, 90);
+  EXPECT_EQ(o.transform.rotate_axis, Vec3(0, 0, 1));
+  EXPECT_EQ(o.transform.scale, Vec3(2, 2, 2));
+  EXPECT_EQ(o.material.ambient, Color4(0.1f, 0.2f, 0.3f, 1));
+  EXPECT_EQ(o.material.diffuse, Color4(0.4f, 0.5f, 0.6f, 0.7f));
+  EXPECT_EQ(o.material.specular, Color4(1, 1, 1, 1));
+  EXPECT_EQ(o.material.emission, Color4(0, 0.1f, 0, 1));
+  EXPECT_EQ(o.material.shininess, 32);
+  EXPECT_EQ(o.color, Color4(1, 0, 0, 1));
+  EXPECT_EQ(o.mesh.colors, std::vector<Color4>(3, Color4(1, 0, 0, 1)))
+      << "without colors or colors_ub every vertex gets the object's color";
+  EXPECT_EQ(o.draw, GlDraw::ColoredMesh3ub);
+
+  // translate * rotate * scale: (1,0,0) -> (2,0,0) -> (0,2,0) -> (1,4,3).
+  const Vec4 p = o.transform.matrix() * Vec4(1, 0, 0, 1);
+  EXPECT_NEAR(p.x, 1, 1e-6);
+  EXPECT_NEAR(p.y, 4, 1e-6);
+  EXPECT_NEAR(p.z, 3, 1e-6);
+
+  const Scene v = load(withObject(R"("mesh": {"kind": "quad"}, "transform": {"scale": [1, 2, 3]})"));
+  EXPECT_EQ(v.objects.at(0).transform.scale, Vec3(1, 2, 3));
+}
+
+TEST_F(SceneLoader, ParsesPerVertexColors) {
+  const Scene f = load(withObject(R"("mesh": {"kind": "triangle"}, "color": [0, 0, 0],
+                                     "colors": [[1, 0, 0], [0, 1, 0], [0, 0, 1, 0.5]])"));
+  EXPECT_EQ(f.objects.at(0).mesh.colors, (std::vector<Color4>{{1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 0.5f}}));
+
+  const Scene b = load(withObject(R"("mesh": {"kind": "triangle"},
+                                     "colors_ub": [[255, 0, 0], [0, 128, 0], [0, 0, 1]])"));
+  EXPECT_EQ(b.objects.at(0).mesh.colors,
+            (std::vector<Color4>{{1, 0, 0, 1}, {0, 128 / 255.0f, 0, 1}, {0, 0, 1 / 255.0f, 1}}));
+}
+
+TEST_F(SceneLoader, BuildsEveryMeshKind) {
+  struct Case {
+    std::string mesh, description;
+    Mesh expected;
+  };
+  const Case cases[] = {
+      {R"({"kind": "parallelogram"})", "parallelogram", meshes::parallelogram()},
+      {R"({"kind": "triangle"})", "triangle", meshes::triangle()},
+      {R"({"kind": "quad"})", "quad", meshes::quad()},
+      {R"({"kind": "polygon", "sides": 5})", "polygon 5", meshes::polygon(5)},
+      {R"({"kind": "cube"})", "cube", meshes::cube()},
+      {R"({"kind": "sphere"})", "sphere 16x32", meshes::uvSphere(16, 32)},
+      {R"({"kind": "sphere", "stacks": 4, "slices": 8})", "sphere 4x8", meshes::uvSphere(4, 8)},
+      {R"({"kind": "plane"})", "plane 1x1", meshes::plane(1, 1)},
+      {R"({"kind": "plane", "nx": 2, "ny": 3})", "plane 2x3", meshes::plane(2, 3)},
+      {R"({"kind": "torus"})", "torus R=1 r=0.25 32x16", meshes::torus(1, 0.25f, 32, 16)},
+      {R"({"kind": "torus", "major_radius": 2, "minor_radius": 0.5, "rings": 5, "sides": 4})",
+       "torus R=2 r=0.5 5x4", meshes::torus(2, 0.5f, 5, 4)},
+  };
+  for (const Case& c : cases) {
+    const std::string text = withObject("\"mesh\": " + c.mesh);
+    const Scene s = load(text);
+    ASSERT_EQ(s.objects.size(), 1u) << text;
+    const Mesh& mesh = s.objects[0].mesh;
+    EXPECT_EQ(s.objects[0].mesh_description, c.description) << text;
+    EXPECT_EQ(mesh.primitive, c.expected.primitive) << text;
+    EXPECT_EQ(mesh.positions, c.expected.positions) << text;
+    EXPECT_EQ(mesh.normals, c.expected.normals) << text;
+    EXPECT_EQ(mesh.indices, c.expected.indices) << text;
+  }
+}
+
+TEST_F(SceneLoader, ParallelogramDrawNeedsNoMesh) {
+  const Scene s = load(withObject(R"("draw": "parallelogram", "color": [0, 1, 0])"));
+  ASSERT_EQ(s.objects.size(), 1u);
+  EXPECT_EQ(s.objects[0].draw, GlDraw::Parallelogram);
+  EXPECT_EQ(s.objects[0].mesh_description, "parallelogram");
+  EXPECT_EQ(s.objects[0].mesh.positions, meshes::parallelogram().positions);
+  EXPECT_EQ(s.objects[0].color, Color4(0, 1, 0, 1));
+}
+
+TEST_F(SceneLoader, LoadsObjRelativeToTheSceneFile) {
+  write("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "models/tri.obj");
+  const Scene s = load(withObject(R"("mesh": {"kind": "obj", "file": "models/tri.obj"},
+                                     "color": [0, 0, 1])"));
+  ASSERT_EQ(s.objects.size(), 1u);
+  EXPECT_EQ(s.objects[0].mesh_description, "models/tri.obj");
+  EXPECT_EQ(s.objects[0].mesh.positions.size(), 3u);
+  EXPECT_EQ(s.objects[0].mesh.colors, std::vector<Color4>(3, Color4(0, 0, 1, 1)));
+}
+
+TEST_F(SceneLoader, ParsesLightsLightModelAndGrading) {
+  const Scene s = load(R"({
+    "lights": [{"position": [1, 2, 3, 1], "ambient": [0.1, 0.1, 0.1],
+                "diffuse": [0.5, 0.6, 0.7, 0.8], "specular": [0.2, 0.3, 0.4],
+                "spot_direction": [0, -1, 0], "spot_exponent": 128, "spot_cutoff": 45,
+                "attenuation": [0, 0.5, 0.25]}],
+    "light_model": {"ambient": [0, 0, 0], "local_viewer": true, "two_side": true},
+    "grading": {"points": 2.5, "visibility": "hidden",
+                "tolerance": {"channel_threshold": 3, "max_failing_fraction": 0.01}}
+  })");
+  ASSERT_EQ(s.lights.size(), 1u);
+  const Light& l = s.lights[0];
+  EXPECT_EQ(l.position, Vec4(1, 2, 3, 1));
+  EXPECT_EQ(l.ambient, Color4(0.1f, 0.1f, 0.1f, 1));
+  EXPECT_EQ(l.diffuse, Color4(0.5f, 0.6f, 0.7f, 0.8f));
+  EXPECT_EQ(l.specular, Color4(0.2f, 0.3f, 0.4f, 1));
+  EXPECT_EQ(l.spot_direction, Vec3(0, -1, 0));
+  EXPECT_EQ(l.spot_exponent, 128);
+  EXPECT_EQ(l.spot_cutoff, 45);
+  EXPECT_EQ(l.constant_attenuation, 0) << "all-zero-ish attenuation is legal GL";
+  EXPECT_EQ(l.linear_attenuation, 0.5f);
+  EXPECT_EQ(l.quadratic_attenuation, 0.25f);
+  EXPECT_EQ(s.light_model.ambient, Color4(0, 0, 0, 1));
+  EXPECT_TRUE(s.light_model.local_viewer);
+  EXPECT_TRUE(s.light_model.two_side);
+  EXPECT_EQ(s.grading.points, 2.5);
+  EXPECT_EQ(s.grading.visibility, Visibility::Hidden);
+  EXPECT_EQ(s.grading.tolerance.channel_threshold, 3);
+  EXPECT_EQ(s.grading.tolerance.max_failing_fraction, 0.01);
+}
+
+TEST_F(SceneLoader, AcceptsGlRangeEdges) {
+  load(withLight(R"("spot_cutoff": 90)"));
+  load(withLight(R"("spot_cutoff": 180)"));
+  load(withLight(R"("spot_cutoff": 0)"));
+  load(withLight(R"("spot_exponent": 0, "attenuation": [0, 0, 0])"));
+  load(withObject(R"("mesh": {"kind": "cube"}, "material": {"shininess": 128})"));
+  load(withObject(R"("mesh": {"kind": "cube"}, "material": {"diffuse": [2, -1, 0.5]})"))
+      /* GL accepts any material color */;
+  load(R"({"lights": [{}, {}, {}, {}, {}, {}, {}, {}]})");
+  EXPECT_EQ(load(withLight(R"("spot_cutoff": 90)")).lights.at(0).spot_cutoff, 90);
+  EXPECT_EQ(load(withLight(R"("spot_cutoff": 180)")).lights.at(0).spot_cutoff, 180);
+}
+
+// ---- errors ---------------------------------------------------------------------
+
+TEST_F(SceneLoader, RejectsBadJsonSyntax) {
+  expectError("{\n  \"title\": \"x\",\n  \"size\": [256, 256],\n}\n", 4, 1, {"invalid JSON", "comma"});
+  expectError("{\n  \"title\": \"x\"\n  \"size\": [256, 256]\n}\n", 3, 3, {"invalid JSON"});
+  expectError("{\n  \"lighting\": tru\n}", 2, 15, {"invalid JSON", "invalid literal"});
+  expectError("{\n  \"size\": [256, 256\n", 2, 20, {"invalid JSON", "end of input"});
+  expectError("", 1, 1, {"invalid JSON"});
+  expectError("{\"title\": \"x\"} // note", 1, 16, {"invalid JSON", "comments"});
+  expectError("{\n  \"points\": 1e999\n}", 2, 13, {"invalid JSON", "1e999"});
+}
+
+TEST_F(SceneLoader, RejectsATopLevelThatIsNotAnObject) {
+  expectError("\n  [1, 2]", 2, 3, {"one JSON object"});
+}
+
+TEST_F(SceneLoader, RejectsDuplicateKeys) {
+  expectError("{\n  \"title\": \"a\",\n  \"title\": \"b\"\n}", 3, 3, {"duplicate key \"title\""});
+}
+
+TEST_F(SceneLoader, RejectsUnknownTopLevelKeyWithASuggestion) {
+  expectError("{\n  \"title\": \"t\",\n  \"lihgts\": [{}]\n}", 3, 3,
+              {"unknown key \"lihgts\"", "did you mean \"lights\"?", "\"light_model\""});
+  const Failure far = failure("{\"zzzzzz\": 1}");
+  EXPECT_EQ(far.message.find("did you mean"), std::string::npos) << far.message;
+}
+
+TEST_F(SceneLoader, ReportsTheFirstUnknownKeyInTheText) {
+  // nlohmann sorts keys; the error must still point at the earlier one.
+  expectError("{\"zeta\": 1,\n \"alpha\": 2}", 1, 2, {"\"zeta\""});
+}
+
+TEST_F(SceneLoader, RejectsUnknownLightKey) {
+  expectError(R"({
+  "lights": [
+    {"position": [0, 0, 1, 0],
+     "difuse": [1, 1, 1]}
+  ]
+})",
+              4, 6, {"unknown key \"difuse\"", "lights[0]", "did you mean \"diffuse\"?"});
+}
+
+TEST_F(SceneLoader, RejectsUnknownPipelineListingTheAcceptedOnes) {
+  expectError(R"({"pipeline": "phnog"})", 1, 14,
+              {"pipeline", "\"phnog\"", "\"gl\", \"gouraud\", \"phong\"", "did you mean \"phong\"?"});
+  expectError(R"({"shade_model": "Flat"})", 1, 17, {"\"smooth\", \"flat\""});
+  expectError(withObject(R"("mesh": {"kind": "cube"}, "draw": "mesh")"), 1, 49,
+              {"draw", "\"colored_mesh_3f\""});
+}
+
+TEST_F(SceneLoader, RejectsShininessOutsideGlRange) {
+  expectError(R"({
+  "objects": [{
+    "mesh": {"kind": "triangle"},
+    "material": {
+      "shininess": 200
+    }
+  }]
+})",
+              5, 20, {"objects[0].material.shininess", "[0, 128]", "GL_INVALID_VALUE", "got 200"});
+  expectError(withObject(R"("mesh": {"kind": "cube"}, "material": {"shininess": -1})"), 1, 67,
+              {"shininess", "got -1"});
+}
+
+TEST_F(SceneLoader, RejectsSpotCutoffOutsideGlRange) {
+  // {"lights": [{"spot_cutoff": 91}]}: the value starts at column 29.
+  expectError(withLight(R"("spot_cutoff": 91)"), 1, 29,
+              {"lights[0].spot_cutoff", "[0, 90], or 180", "GL_INVALID_VALUE", "got 91"});
+  expectError(withLight(R"("spot_cutoff": 179)"), 1, 29, {"got 179"});
+  expectError(withLight(R"("spot_cutoff": -1)"), 1, 29, {"got -1"});
+}
+
+TEST_F(SceneLoader, RejectsSpotExponentOutsideGlRange) {
+  expectError(withLight(R"("spot_exponent": 129)"), 1, 31,
+              {"lights[0].spot_exponent", "[0, 128]", "got 129"});
+}
+
+TEST_F(SceneLoader, RejectsNegativeAttenuation) {
+  expectError(R"({"lights": [{"attenuation": [1, -0.5, 0]}]})", 1, 33,
+              {"lights[0].attenuation[1]", ">= 0", "got -0.5"});
+  expectError(R"({"lights": [{"attenuation": [1, 0]}]})", 1, 29, {"[constant, linear, quadratic]"});
+}
+
+TEST_F(SceneLoader, RejectsMoreThanEightLights) {
+  std::string text = "{\"lights\": [\n";
+  for (int i = 0; i < 9; ++i) text += std::string("  {}") + (i < 8 ? ",\n" : "\n");
+  text += "]}";
+  expectError(text, 10, 3, {"9", "at most 8", "GL_MAX_LIGHTS"});
+}
+
+TEST_F(SceneLoader, RejectsPerVertexColorCountMismatch) {
+  expectError(R"({"objects": [{
+  "mesh": {"kind": "cube"},
+  "colors": [[1, 0, 0], [0, 1, 0]]
+}]})",
+              3, 13, {"objects[0].colors", "2 colors", "24 vertices", "\"cube\""});
+  expectError(withObject(R"("mesh": {"kind": "triangle"}, "colors_ub": [[1, 2, 3]])"), 1, 58,
+              {"colors_ub", "has 1 color,", "3 vertices"});
+}
+
+TEST_F(SceneLoader, RejectsBadByteColors) {
+  // {"objects": [{"mesh": {"kind": "triangle"}, "colors_ub": [[0, 0, 0], [0, 256, 0], ...
+  const std::string prefix = R"("mesh": {"kind": "triangle"}, "colors_ub": [[0, 0, 0], )";
+  expectError(withObject(prefix + "[0, 256, 0], [0, 0, 0]]"), 1, 74,
+              {"objects[0].colors_ub[1][1]", "[0, 255]", "got 256"});
+  expectError(withObject(prefix + "[0, 12.5, 0], [0, 0, 0]]"), 1, 74, {"integer", "got 12.5"});
+  expectError(withObject(prefix + "[0, 0], [0, 0, 0]]"), 1, 70, {"[r, g, b]"});
+  expectError(withObject(R"("mesh": {"kind": "triangle"}, "colors": [[0, 0, 0]],
+                           "colors_ub": [[0, 0, 0]])"),
+              2, 28, {"both \"colors\" and \"colors_ub\""});
+}
+
+TEST_F(SceneLoader, RejectsWrongTypes) {
+  expectError(R"({"size": "big"})", 1, 10, {"size", "[width, height]", "got \"big\""});
+  expectError(R"({"size": [0, 10]})", 1, 11, {"size[0]", "[1, 4096]", "got 0"});
+  expectError(R"({"title": 5})", 1, 11, {"title", "string"});
+  expectError(R"({"lighting": "yes"})", 1, 14, {"lighting", "true or false"});
+  expectError(R"({"background": [1, 0]})", 1, 16, {"background", "[r, g, b] or [r, g, b, a]"});
+  expectError(R"({"background": [1, "0", 0]})", 1, 20, {"background[1]", "must be a number"});
+  expectError(R"({"objects": {}})", 1, 13, {"objects", "array"});
+  expectError(R"({"camera": [1]})", 1, 12, {"camera", "object"});
+  expectError(R"({"lights": [{"position": [0, 0, 1]}]})", 1, 26, {"lights[0].position", "[x, y, z, w]"});
+}
+
+TEST_F(SceneLoader, RejectsBadMeshes) {
+  expectError(withObject(R"("color": [1, 0, 0])"), 1, 14, {"objects[0]", "needs a \"mesh\""});
+  expectError(withObject(R"("mesh": {"sides": 3})"), 1, 23, {"needs a \"kind\"", "\"sphere\""});
+  expectError(withObject(R"("mesh": {"kind": "sphre"})"), 1, 32,
+              {"\"sphre\"", "did you mean \"sphere\"?", "\"torus\""});
+  expectError(withObject(R"("mesh": {"kind": "cube", "stacks": 4})"), 1, 40,
+              {"unknown key \"stacks\"", "\"cube\""});
+  expectError(withObject(R"("mesh": {"kind": "polygon"})"), 1, 23, {"needs \"sides\""});
+  expectError(withObject(R"("mesh": {"kind": "polygon", "sides": 2})"), 1, 52,
+              {"objects[0].mesh.sides", "[3, 4096]", "got 2"});
+  expectError(withObject(R"("mesh": {"kind": "sphere", "stacks": 1})"), 1, 52, {"stacks", "[2, 4096]"});
+  expectError(withObject(R"("mesh": {"kind": "torus", "minor_radius": 2})"), 1, 57,
+              {"major_radius", "minor_radius"});
+  expectError(withObject(R"("mesh": {"kind": "obj"})"), 1, 23, {"needs \"file\""});
+  expectError(withObject(R"("mesh": {"kind": "obj", "file": "nope.obj"})"), 1, 47,
+              {"cannot find the OBJ file \"nope.obj\"", "relative to the scene file's folder"});
+  expectError(withObject(R"("draw": "parallelogram", "mesh": {"kind": "cube"})"), 1, 48,
+              {"\"parallelogram\"", "\"cube\""});
+}
+
+TEST_F(SceneLoader, RejectsAnObjThatFailsToLoadAtTheMesh) {
+  write("f 1 2 3\n", "broken.obj");  // a face with no vertices
+  expectError(withObject(R"("mesh": {"kind": "obj", "file": "broken.obj"})"), 1, 23, {"\"broken.obj\""});
+}
+
+TEST_F(SceneLoader, RejectsBadTransforms) {
+  expectError(withObject(R"("mesh": {"kind": "cube"}, "transform": {"rotate": [30, 0, 0, 0]})"), 1, 65,
+              {"rotate", "axis (0, 0, 0)"});
+  expectError(withObject(R"("mesh": {"kind": "cube"}, "transform": {"rotate": [30, 0, 1]})"), 1, 65,
+              {"[degrees, axis x, axis y, axis z]"});
+  expectError(withObject(R"("mesh": {"kind": "cube"}, "transform": {"scale": "big"})"), 1, 64,
+              {"scale", "a number"});
+  expectError(withObject(R"("mesh": {"kind": "cube"}, "transform": {"move": [1, 0, 0]})"), 1, 55,
+              {"unknown key \"move\"", "\"translate\""});
+}
+
+TEST_F(SceneLoader, RejectsBadCameras) {
+  expectError(R"({"camera": {"projection": "perspective", "near": 0}})", 1, 50,
+              {"camera.near", "> 0", "got 0"});
+  expectError(R"({"camera": {"projection": "perspective", "far": 0.05}})", 1, 49,
+              {"camera.far", "greater than camera.near"});
+  expectError(R"({"camera": {"projection": "perspective", "fovy": 180}})", 1, 50,
+              {"camera.fovy", "(0, 180)"});
+  expectError(R"({"camera": {"projection": "perspective", "left": -2}})", 1, 42,
+              {"camera.left", "orthographic"});
+  expectError(R"({"camera": {"fovy": 30}})", 1, 13, {"camera.fovy", "perspective"});
+  expectError(R"({"camera": {"left": 1}})", 1, 21, {"camera.left", "camera.right", "differ"});
+  expectError(R"({"camera": {"eye": [0, 0, -1]}})", 1, 20, {"camera.eye", "camera.target", "differ"});
+  expectError(R"({"camera": {"eye": [0, 0, 5], "up": [0, 0, 2]}})", 1, 37, {"camera.up", "parallel"});
+  expectError(R"({"camera": {"projection": "fisheye"}})", 1, 27, {"\"orthographic\", \"perspective\""});
+}
+
+TEST_F(SceneLoader, RejectsBadGrading) {
+  expectError(R"({"grading": {"points": 0}})", 1, 24, {"grading.points", "> 0"});
+  expectError(R"({"grading": {"visibility": "secret"}})", 1, 28, {"\"public\", \"hidden\""});
+  expectError(R"({"grading": {"tolerance": {"channel_threshold": 256}}})", 1, 49,
+              {"channel_threshold", "[0, 255]"});
+  expectError(R"({"grading": {"tolerance": {"max_failing_fraction": 1.5}}})", 1, 52,
+              {"max_failing_fraction", "[0, 1]"});
+  expectError(R"({"grading": {"tolerance": {"threshold": 2}}})", 1, 28,
+              {"unknown key \"threshold\"", "grading.tolerance"});
+}
+
+TEST_F(SceneLoader, PositionsCountEscapesAndNonAsciiText) {
+  // Braces, brackets, quotes and a \u escape inside strings must not confuse the
+  // scanner; columns count characters, not bytes ("é" is two bytes).
+  const std::string text = "{\"title\": \"a \\\"{[}]\\\" \\u00e9 é\",\n \"pipeline\": \"x\"}";
+  expectError(text, 2, 14, {"\"x\""});
+  expectError("{\"title\": \"é\", \"pipeline\": \"x\"}", 1, 28, {"\"x\""});
+  expectError("\xEF\xBB\xBF{\"pipeline\": \"x\"}", 1, 14, {"\"x\""});  // after a UTF-8 BOM
+}
+
+}  // namespace
+}  // namespace shadelab
