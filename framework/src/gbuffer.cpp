@@ -128,8 +128,8 @@ std::vector<GTriangle> triangulate(const Mesh& mesh) {
     case PrimitiveKind::Quads:
       for (std::uint32_t p = 0; 4 * p + 3 < ix.size(); ++p) {
         const std::uint32_t* q = &ix[4 * p];
-        triangles.push_back({p, {q[0], q[1], q[3]}});
-        triangles.push_back({p, {q[1], q[2], q[3]}});
+        triangles.push_back({p, {q[0], q[1], q[2]}});
+        triangles.push_back({p, {q[0], q[2], q[3]}});
       }
       break;
     case PrimitiveKind::Polygon:

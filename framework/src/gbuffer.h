@@ -21,9 +21,10 @@ struct GTriangle {
   std::array<std::uint32_t, 3> vertices;
 };
 
-// Splits a mesh's primitives into triangles the way Mesa does for glBegin:
-// quads (v0 v1 v2 v3) into (v0 v1 v3) and (v1 v2 v3), polygons into a fan
-// around v0. The split decides how smooth colors interpolate inside a quad.
+// Splits a mesh's primitives into triangles along the same diagonal Mesa uses
+// for glBegin: quads (v0 v1 v2 v3) into (v0 v1 v2) and (v0 v2 v3), polygons
+// into a fan around v0. The split decides how smooth colors interpolate inside
+// a quad (measured: a 4-color quad's gl and phong renders then agree).
 std::vector<GTriangle> triangulate(const Mesh& mesh);
 
 struct GBufferSample {
