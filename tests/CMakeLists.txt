@@ -19,3 +19,52 @@ shadelab_add_test(framework_tests
   framework/scene_test.cpp
   LABELS framework
   LIBS shadelab::framework tinyobjloader::tinyobjloader)
+
+shadelab_add_test(image_tests
+  framework/image_test.cpp
+  LABELS framework
+  LIBS shadelab::framework)
+
+# Loads the real modules and GL: needs both built first.
+shadelab_add_test(implementation_tests
+  framework/implementation_test.cpp
+  LABELS framework
+  LIBS shadelab::framework)
+add_dependencies(implementation_tests shadelab_exercises)
+
+# Exercise unit tests: run against the module named by SHADELAB_IMPL (a path),
+# by default the solutions (or, in a student kit, the exercises).
+if(TARGET shadelab_solutions)
+  set(SHADELAB_UNIT_IMPL "${CMAKE_BINARY_DIR}/modules/shadelab_solutions.so")
+else()
+  set(SHADELAB_UNIT_IMPL "${CMAKE_BINARY_DIR}/modules/shadelab_exercises.so")
+endif()
+shadelab_add_test(ex01_unit_tests
+  exercises/ex01_color_test.cpp
+  LABELS unit
+  LIBS shadelab::framework)
+target_compile_definitions(ex01_unit_tests PRIVATE SHADELAB_UNIT_IMPL="${SHADELAB_UNIT_IMPL}")
+add_dependencies(ex01_unit_tests shadelab_exercises)
+if(TARGET shadelab_solutions)
+  add_dependencies(implementation_tests shadelab_solutions)
+  add_dependencies(ex01_unit_tests shadelab_solutions)
+endif()
+
+# A hostile implementation for the end-to-end tests (segfault, hang, abort, exit).
+shadelab_add_implementation(hostile_color modules/hostile_color.cpp)
+
+# The CLI end to end: run serially, each case renders every scene.
+shadelab_add_test(cli_tests
+  e2e/cli_test.cpp
+  LABELS e2e
+  LIBS shadelab::framework)
+add_dependencies(cli_tests shadelab hostile_color)
+
+shadelab_add_test(oracle_tests
+  oracle/ex01_oracle_test.cpp
+  LABELS oracle
+  LIBS shadelab::framework)
+add_dependencies(oracle_tests shadelab_exercises)
+if(TARGET shadelab_solutions)
+  add_dependencies(oracle_tests shadelab_solutions)
+endif()

@@ -24,7 +24,9 @@ struct GTriangle {
 // Splits a mesh's primitives into triangles along the same diagonal Mesa uses
 // for glBegin: quads (v0 v1 v2 v3) into (v0 v1 v2) and (v0 v2 v3), polygons
 // into a fan around v0. The split decides how smooth colors interpolate inside
-// a quad (measured: a 4-color quad's gl and phong renders then agree).
+// a quad (measured: a 4-color quad's gl and phong renders then agree bit for
+// bit). Not when GL clips the quad at the view volume: Mesa then re-splits the
+// clipped polygon, so scenes keep quads and polygons inside the view.
 std::vector<GTriangle> triangulate(const Mesh& mesh);
 
 struct GBufferSample {

@@ -38,6 +38,7 @@
 //     }],
 //     "lighting": true | false,                default: whether "lights" is given
 //     "lights": [{                             at most 8, GL_LIGHT0 first
+//       "kind": "directional" | "point" | "spot",  optional, checked against position/cutoff
 //       "position": [x, y, z, w], "ambient", "diffuse", "specular": [r, g, b(, a)],
 //       "spot_direction": [x, y, z], "spot_exponent": [0, 128],
 //       "spot_cutoff": [0, 90] or 180, "attenuation": [k0, k1, k2] (each >= 0)
@@ -788,7 +789,7 @@ void Loader::parseVertexColors(const Node& node, Object& object) const {
 
 Light Loader::parseLight(const Node& node, std::size_t index) const {
   expectObject(node, "{\"position\": [0, 0, 1, 0], \"diffuse\": [1, 1, 1]}");
-  checkKeys(node, {"position", "ambient", "diffuse", "specular", "spot_direction", "spot_exponent",
+  checkKeys(node, {"kind", "position", "ambient", "diffuse", "specular", "spot_direction", "spot_exponent",
                    "spot_cutoff", "attenuation"});
   Light light;
   if (index == 0) light.diffuse = light.specular = Color4(1, 1, 1, 1);  // GL_LIGHT0's defaults
@@ -829,6 +830,21 @@ Light Loader::parseLight(const Node& node, std::size_t index) const {
     light.constant_attenuation = k[0];
     light.linear_attenuation = k[1];
     light.quadratic_attenuation = k[2];
+  }
+  // GL has no light kinds, only a position's w and a cutoff; an optional "kind"
+  // states the intent, and is checked against them.
+  if (auto n = member(node, "kind")) {
+    enum class Kind { Directional, Point, Spot };
+    const Kind kind = choice<Kind>(*n, {{"directional", Kind::Directional}, {"point", Kind::Point}, {"spot", Kind::Spot}});
+    const bool at_infinity = light.position.w == 0;
+    const bool spot = light.spot_cutoff != 180;
+    if (kind == Kind::Directional && (!at_infinity || spot))
+      fail(*n, "a directional light needs \"position\" with w = 0 and no \"spot_cutoff\"; got w = " +
+                   std::to_string(light.position.w));
+    if (kind == Kind::Point && (at_infinity || spot))
+      fail(*n, "a point light needs \"position\" with w != 0 (e.g. [1, 2, 3, 1]) and no \"spot_cutoff\"");
+    if (kind == Kind::Spot && (at_infinity || !spot))
+      fail(*n, "a spot light needs \"position\" with w != 0 and a \"spot_cutoff\" in [0, 90]");
   }
   return light;
 }

@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -84,10 +85,25 @@ WorkerResult readResult(const fs::path& file) {
   return r;
 }
 
+// Where the child writes its answer; read by the atexit hook below.
+fs::path g_result_file;
+
+// Student code that calls exit() would otherwise run the process's exit
+// handlers, which can hang inside Mesa; this hook runs first and leaves at once.
+void onEarlyExit() {
+  WorkerResult r;
+  r.outcome = Outcome::StudentError;
+  r.message = "the student's code called exit() while rendering";
+  writeResult(g_result_file, r);
+  _exit(3);
+}
+
 // Runs in the child: never returns.
 [[noreturn]] void workerMain(const Scene& scene, const WorkerOptions& options, const fs::path& result_file) {
   rlimit no_core{0, 0};
   setrlimit(RLIMIT_CORE, &no_core);
+  g_result_file = result_file;
+  std::atexit(onEarlyExit);
   WorkerResult r;
   try {
     auto impl = Implementation::load(options.module);
@@ -159,7 +175,7 @@ std::vector<WorkerResult> renderInWorkers(const std::vector<const Scene*>& scene
       if (WIFSIGNALED(status)) {
         const bool killed_by_us = r.outcome == Outcome::TimedOut;
         if (!killed_by_us) { r.outcome = Outcome::Crashed; r.message = signalText(status); }
-      } else if (WIFEXITED(status) && fs::exists(file)) {
+      } else if (WIFEXITED(status) && fs::exists(file)) {  // exit code 3 = early exit, recorded
         try { r = readResult(file); } catch (const std::exception& e) {
           r.outcome = Outcome::StudentError;
           r.message = std::string("the worker's result is unreadable (") + e.what() + "); did student code exit early?";

@@ -1,0 +1,180 @@
+// End to end: the shadelab CLI as a student, an instructor and CI run it.
+#include "shadelab/scene.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+CommandResult runShadelab(const std::string& arguments) {
+  const std::string command = std::string(SHADELAB_BUILD_DIR) + "/shadelab " + arguments + " 2>&1";
+  CommandResult run;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return run;
+  std::array<char, 4096> buffer;
+  while (std::size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) run.output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+fs::path tempDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("shadelab-e2e-" + name + "-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+nlohmann::json readJson(const fs::path& file) {
+  std::ifstream in(file);
+  return nlohmann::json::parse(in);
+}
+
+bool haveSolutions() { return fs::exists(fs::path(SHADELAB_BUILD_DIR) / "modules/shadelab_solutions.so"); }
+
+}  // namespace
+
+TEST(Cli, SolutionsPassEveryScene) {
+  if (!haveSolutions()) GTEST_SKIP() << "no solutions/ in this tree (student kit)";
+  const fs::path dir = tempDir("solutions");
+  const CommandResult run = runShadelab("grade --impl solutions --held-out --report " + (dir / "report").string() +
+                           " --json " + (dir / "grade.json").string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto report = readJson(dir / "grade.json");
+  ASSERT_FALSE(report["scenes"].empty());
+  for (const auto& scene : report["scenes"]) {
+    EXPECT_EQ(scene["status"], "pass") << scene["id"] << ": " << scene["message"];
+    EXPECT_EQ(scene["points"], scene["max_points"]) << scene["id"];
+    EXPECT_GT(scene["render_ms"].get<double>(), 0) << scene["id"] << ": render time is reported";
+    EXPECT_FALSE(scene["renderer"]["renderer"].get<std::string>().empty()) << scene["id"];
+  }
+  EXPECT_TRUE(fs::exists(dir / "report/report.json"));
+  EXPECT_TRUE(fs::exists(dir / "report/01_color/parallelogram.actual.png"));
+}
+
+TEST(Cli, StubsAreNotImplementedAndDoNotCrash) {
+  const fs::path dir = tempDir("stubs");
+  const CommandResult run = runShadelab("grade --impl exercises --json " + (dir / "grade.json").string());
+  ASSERT_EQ(run.exit_code, 1) << run.output;
+  const auto report = readJson(dir / "grade.json");
+  ASSERT_FALSE(report["scenes"].empty());
+  for (const auto& scene : report["scenes"]) {
+    EXPECT_EQ(scene["status"], "not implemented") << scene["id"] << ": " << scene["message"];
+    EXPECT_EQ(scene["points"], 0) << scene["id"];
+    EXPECT_NE(scene["message"].get<std::string>().find("EX1."), std::string::npos)
+        << scene["id"] << ": the message names the task tag: " << scene["message"];
+  }
+}
+
+TEST(Cli, RefsCheckAgreesWithSolutions) {
+  if (!haveSolutions()) GTEST_SKIP() << "no solutions/ in this tree (student kit)";
+  const CommandResult run = runShadelab("refs check");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("references agree"), std::string::npos) << run.output;
+}
+
+TEST(Cli, RefsCheckFailsWhenAReferenceIsWrong) {
+  if (!haveSolutions()) GTEST_SKIP() << "no solutions/ in this tree (student kit)";
+  // A private copy of one exercise whose reference belongs to another scene.
+  const fs::path root = tempDir("refs-wrong");
+  const fs::path src = fs::path(SHADELAB_SOURCE_ROOT) / "exercises/01_color";
+  fs::create_directories(root / "exercises/01_color/scenes");
+  fs::create_directories(root / "exercises/01_color/refs");
+  fs::copy_file(src / "scenes/parallelogram.json", root / "exercises/01_color/scenes/parallelogram.json");
+  fs::copy_file(src / "refs/parallelogram_sky.png", root / "exercises/01_color/refs/parallelogram.png");
+  const CommandResult run = runShadelab("refs check --root " + root.string());
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  EXPECT_NE(run.output.find("FAIL"), std::string::npos) << run.output;
+}
+
+TEST(Cli, RenderWritesTheImage) {
+  if (!haveSolutions()) GTEST_SKIP() << "no solutions/ in this tree (student kit)";
+  const fs::path out = tempDir("render") / "p.png";
+  const CommandResult run = runShadelab("render 01_color/parallelogram --impl solutions -o " + out.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_TRUE(fs::exists(out));
+  EXPECT_NE(run.output.find("llvmpipe"), std::string::npos) << "the renderer is named: " << run.output;
+}
+
+TEST(Cli, ListShowsScenesAndTheFunctionsTheyNeed) {
+  const CommandResult run = runShadelab("list --json");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto list = nlohmann::json::parse(run.output);
+  std::map<std::string, nlohmann::json> by_id;
+  for (const auto& s : list) by_id[s["id"]] = s;
+  ASSERT_TRUE(by_id.count("01_color/parallelogram")) << run.output;
+  EXPECT_EQ(by_id["01_color/parallelogram"]["functions"], nlohmann::json({"EX1.1 drawParallelogram"}));
+  EXPECT_EQ(by_id["01_color/quad_flat_math"]["functions"], nlohmann::json({"EX1.7 provokingVertex"}));
+  for (const auto& [id, s] : by_id) EXPECT_EQ(s["visibility"], "public") << id << ": held-out scenes stay hidden";
+}
+
+TEST(Cli, UsageErrorsExitWith2) {
+  EXPECT_EQ(runShadelab("").exit_code, 2);
+  EXPECT_EQ(runShadelab("grade --no-such-flag").exit_code, 2);
+  EXPECT_EQ(runShadelab("grade --scenes 'no_such_scene_*'").exit_code, 2);
+  EXPECT_EQ(runShadelab("render no_such_scene -o /tmp/x.png").exit_code, 2);
+}
+
+// A malformed scene file: exit 2, and the message gives file:line:column and what to fix.
+struct BadScene {
+  const char* name;
+  const char* text;
+  int line;
+  const char* hint;
+};
+
+class MalformedScene : public testing::TestWithParam<BadScene> {};
+
+TEST_P(MalformedScene, ExitsWith2AndSaysWhereAndWhat) {
+  const BadScene& bad = GetParam();
+  const fs::path file = tempDir(bad.name) / "scenes" / (std::string(bad.name) + ".json");
+  fs::create_directories(file.parent_path());
+  std::ofstream(file) << bad.text;
+  const CommandResult run = runShadelab("render " + file.string() + " -o /tmp/never-written.png");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  const std::string where = file.string() + ":" + std::to_string(bad.line) + ":";
+  EXPECT_NE(run.output.find(where), std::string::npos) << "expected " << where << " in: " << run.output;
+  EXPECT_NE(run.output.find(bad.hint), std::string::npos) << "expected '" << bad.hint << "' in: " << run.output;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cli, MalformedScene,
+    testing::Values(
+        BadScene{"bad_json", "{\n  \"pipeline\": \"gl\",\n  \"size\": [256, 256\n}\n", 4, "error"},
+        BadScene{"unknown_light_kind", "{\n  \"lights\": [\n    {\"kind\": \"laser\", \"position\": [0, 0, 1, 0]}\n  ]\n}\n", 3,
+                 "directional"},
+        BadScene{"shininess_200", "{\n  \"objects\": [{\n    \"mesh\": {\"kind\": \"sphere\"},\n    \"material\": {\"shininess\": 200}\n  }]\n}\n",
+                 4, "[0, 128]"}),
+    [](const testing::TestParamInfo<BadScene>& p) { return std::string(p.param.name); });
+
+TEST(Cli, HostileImplementationCostsOnlyItsOwnScenes) {
+  const fs::path dir = tempDir("hostile");
+  const fs::path module = fs::path(SHADELAB_BUILD_DIR) / "modules/hostile_color.so";
+  const CommandResult run = runShadelab("grade --impl " + module.string() + " --timeout 3 --json " + (dir / "grade.json").string());
+  ASSERT_EQ(run.exit_code, 1) << run.output;
+  const auto report = readJson(dir / "grade.json");
+  std::map<std::string, std::string> status;
+  for (const auto& s : report["scenes"]) status[s["name"]] = s["status"];
+  EXPECT_EQ(status["parallelogram"], "crash") << "segfault in drawParallelogram";
+  EXPECT_EQ(status["triangle_smooth_3f"], "timeout") << "endless loop in drawColoredMesh3f";
+  EXPECT_EQ(status["triangle_smooth_3ub"], "crash") << "abort() in drawColoredMesh3ub";
+  EXPECT_EQ(status["triangle_flat_3f"], "error") << "exit(0) in setShadeModel";
+  EXPECT_EQ(status["quad_flat_math"], "error") << "provokingVertex returned 7";
+  EXPECT_EQ(status["triangle_smooth_math"], "fail") << "NaN colors";
+  EXPECT_EQ(report["points"], 0);
+}
