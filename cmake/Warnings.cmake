@@ -3,4 +3,6 @@ add_library(shadelab_warnings INTERFACE)
 add_library(shadelab::warnings ALIAS shadelab_warnings)
 target_compile_options(shadelab_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align
-  -Wunused -Woverloaded-virtual -Wnull-dereference -Wformat=2)
+  -Wunused -Woverloaded-virtual -Wformat=2)
+# Not -Wnull-dereference: GCC 12 reports false positives inside libstdc++'s
+# std::string at -O2 (basic_string.h:234), which would bury real warnings.

@@ -68,3 +68,16 @@ add_dependencies(oracle_tests shadelab_exercises)
 if(TARGET shadelab_solutions)
   add_dependencies(oracle_tests shadelab_solutions)
 endif()
+
+# The EGL-surfaceless backend (for Mesa >= 25.1, which has no OSMesa) must
+# reproduce the same references: every public scene graded through it.
+if(TARGET shadelab_solutions)
+  add_test(NAME egl.grade_solutions COMMAND shadelab grade --impl solutions --held-out)
+  set_tests_properties(egl.grade_solutions PROPERTIES
+    ENVIRONMENT "SHADELAB_GL=egl" LABELS "e2e;egl" TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "\\(egl, GL [0-9]")
+endif()
+add_test(NAME gl_backend.unknown_is_a_usage_error COMMAND shadelab render 01_color/parallelogram -o /tmp/x.png)
+set_tests_properties(gl_backend.unknown_is_a_usage_error PROPERTIES
+  ENVIRONMENT "SHADELAB_GL=vulkan" LABELS e2e TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "SHADELAB_GL=vulkan is not a GL backend; use osmesa or egl")

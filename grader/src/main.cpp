@@ -160,6 +160,7 @@ int main(int argc, char** argv) {
   }
 
   try {
+    requestedGlBackend();  // an unknown SHADELAB_GL is a usage error, before any work
     if (*list) return listCommand(common, list_json, list_held_out);
     if (*render) return renderCommand(common, render_scene, render_out);
     if (*grade_cmd) return gradeCommand(common, patterns, report_dir, json_file, held_out);
