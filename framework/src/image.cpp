@@ -28,7 +28,9 @@ void quantizeToUnorm8(Image& image) {
 }
 
 Image readImage(const std::filesystem::path& file) {
-  auto input = OIIO::ImageInput::open(file.string());
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);  // keep PNG's straight alpha as it is
+  auto input = OIIO::ImageInput::open(file.string(), &config);
   if (!input)
     throw ImageError(file.string() + ": cannot read image: " + OIIO::geterror());
   const OIIO::ImageSpec& spec = input->spec();
@@ -36,7 +38,13 @@ Image readImage(const std::filesystem::path& file) {
     throw ImageError(file.string() + ": image has no pixels");
   const int channels = spec.nchannels;
   std::vector<float> raw(static_cast<std::size_t>(spec.width) * spec.height * channels);
-  if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, raw.data()))
+  if (spec.format == OIIO::TypeDesc::UINT8) {
+    // k / 255.0f exactly, as quantizeToUnorm8 (OIIO multiplies by 1/255).
+    std::vector<unsigned char> bytes(raw.size());
+    if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, bytes.data()))
+      throw ImageError(file.string() + ": cannot decode image: " + input->geterror());
+    for (std::size_t i = 0; i < raw.size(); ++i) raw[i] = static_cast<float>(bytes[i]) / 255.0f;
+  } else if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, raw.data()))
     throw ImageError(file.string() + ": cannot decode image: " + input->geterror());
   Image image(spec.width, spec.height, {0, 0, 0, 1});
   for (std::size_t p = 0; p < static_cast<std::size_t>(spec.width) * spec.height; ++p) {
@@ -70,6 +78,7 @@ void writeImage(const std::filesystem::path& file, const Image& image, PixelDept
                                                             : OIIO::TypeDesc::FLOAT;
   OIIO::ImageSpec spec(image.width, image.height, 4, type);
   for (const auto& [key, value] : metadata) spec.attribute(key, value);
+  spec.attribute("oiio:UnassociatedAlpha", 1);  // the pixels hold straight alpha
 
   // GL's rounding for 8 bits; OIIO's own float->uint8 conversion would also
   // round, but doing it here keeps one definition of it.

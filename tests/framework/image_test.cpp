@@ -82,16 +82,43 @@ void expectSameSize(const Image& got, const Image& expected, const fs::path& fil
 
 // ---- round trips -------------------------------------------------------------
 
-TEST_F(ImageFileTest, Png8BitRoundTripIsExactOnTheByteGrid) {
+TEST_F(ImageFileTest, Png8BitRoundTripKeepsEveryByte) {
   const Image image = byteGridImage();
   const fs::path file = dir_ / "grid.png";
   writeImage(file, image, PixelDepth::UInt8);
   const Image back = readImage(file);
   expectSameSize(back, image, file);
-  for (std::size_t i = 0; i < image.pixels.size(); ++i)
-    EXPECT_EQ(back.pixels[i], image.pixels[i])
-        << "pixel " << i / 4 << " channel " << i % 4 << ": wrote " << str(image.pixels[i]) << " = "
-        << std::lround(image.pixels[i] * 255.0f) << "/255, read " << str(back.pixels[i]);
+  for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+    const int k = toUnorm8(image.pixels[i]);
+    EXPECT_EQ(toUnorm8(back.pixels[i]), k) << "pixel " << i / 4 << " channel " << i % 4 << ": wrote " << k
+                                           << "/255, read " << str(back.pixels[i]);
+    EXPECT_NEAR(back.pixels[i], k / 255.0, 1e-7) << "pixel " << i / 4 << " channel " << i % 4;
+  }
+}
+
+// Reading an 8-bit file gives exactly k / 255.0f, the value quantizeToUnorm8
+// (and so every rendered image) holds: "as writing and re-reading a PNG would".
+TEST_F(ImageFileTest, Png8BitReadsExactlyKOver255) {
+  const Image image = byteGridImage();
+  const fs::path file = dir_ / "grid.png";
+  writeImage(file, image, PixelDepth::UInt8);
+  const Image back = readImage(file);
+  Image quantized = image;
+  quantizeToUnorm8(quantized);
+  expectSameSize(back, image, file);
+  int failures = 0;
+  for (std::size_t i = 0; i < image.pixels.size() && failures < 10; ++i) {
+    const int k = toUnorm8(image.pixels[i]);
+    const float expected = static_cast<float>(k) / 255.0f;
+    EXPECT_EQ(quantized.pixels[i], expected) << "quantizeToUnorm8 of " << k << "/255";
+    if (back.pixels[i] != expected) {
+      ++failures;
+      ADD_FAILURE() << "pixel " << i / 4 << " channel " << i % 4 << ": byte " << k << " read as "
+                    << str(back.pixels[i]) << ", expected " << k << " / 255.0f = " << str(expected)
+                    << " (what quantizeToUnorm8 gives; OpenImageIO's own uint8->float conversion"
+                       " multiplies by 1/255 and can be 1 ulp off)";
+    }
+  }
 }
 
 TEST_F(ImageFileTest, Png8BitRoundsLikeGl) {
@@ -109,23 +136,40 @@ TEST_F(ImageFileTest, Png8BitRoundsLikeGl) {
         << str(expected[x]);
 }
 
-// Alpha is straight (not premultiplied): color channels come back unchanged
-// whatever the alpha, also at alpha 0.
-TEST_F(ImageFileTest, Png8BitKeepsColorIndependentOfAlpha) {
+// Alpha is straight (not premultiplied), as GL's framebuffer holds it: the
+// color channels come back unchanged whatever the alpha, also at alpha 0.
+void expectAlphaKept(const fs::path& file, PixelDepth depth, double tolerance) {
   Image image(16, 16);
   for (int y = 0; y < 16; ++y)
     for (int x = 0; x < 16; ++x) {
       const int k = y * 16 + x;
       image.set(x, y, {200 / 255.0f, 51 / 255.0f, ((k * 7) % 256) / 255.0f, k / 255.0f});
     }
-  const fs::path file = dir_ / "alpha.png";
-  writeImage(file, image, PixelDepth::UInt8);
+  writeImage(file, image, depth);
   const Image back = readImage(file);
   expectSameSize(back, image, file);
-  for (std::size_t i = 0; i < image.pixels.size(); ++i)
-    EXPECT_EQ(back.pixels[i], image.pixels[i])
-        << "pixel " << i / 4 << " (alpha " << str(image.pixels[i / 4 * 4 + 3]) << ") channel " << i % 4
-        << ": wrote " << str(image.pixels[i]) << ", read " << str(back.pixels[i]);
+  int failures = 0;
+  for (std::size_t i = 0; i < image.pixels.size() && failures < 12; ++i) {
+    if (std::fabs(back.pixels[i] - image.pixels[i]) > tolerance) {
+      ++failures;
+      ADD_FAILURE() << file.filename() << " pixel " << i / 4 << " (alpha " << str(image.pixels[i / 4 * 4 + 3])
+                    << ") channel " << "rgba"[i % 4] << ": wrote " << str(image.pixels[i]) << ", read "
+                    << str(back.pixels[i])
+                    << (i % 4 != 3 ? " (color premultiplied or divided by alpha? PNG alpha is straight)" : "");
+    }
+  }
+}
+
+TEST_F(ImageFileTest, Png8BitKeepsColorIndependentOfAlpha) {
+  expectAlphaKept(dir_ / "alpha8.png", PixelDepth::UInt8, 1e-7);
+}
+
+TEST_F(ImageFileTest, Png16BitKeepsColorIndependentOfAlpha) {
+  expectAlphaKept(dir_ / "alpha16.png", PixelDepth::UInt16, 1.0 / 65535.0);
+}
+
+TEST_F(ImageFileTest, ExrKeepsColorIndependentOfAlpha) {
+  expectAlphaKept(dir_ / "alpha.exr", PixelDepth::Float, 0.0);
 }
 
 TEST_F(ImageFileTest, Png16BitRoundTripWithinOneStep) {
@@ -133,6 +177,7 @@ TEST_F(ImageFileTest, Png16BitRoundTripWithinOneStep) {
   std::mt19937 rng(7u);
   std::uniform_real_distribution<float> unit(0.0f, 1.0f);
   for (float& v : image.pixels) v = unit(rng);
+  for (int p = 0; p < 32 * 8; ++p) image.pixels[p * 4 + 3] = 1.0f;  // opaque: alpha has its own test
   for (int x = 0; x < 8; ++x) image.set(x, 0, {0.0f, 1.0f, x / 65535.0f, 1.0f});  // exact ends and steps
   const fs::path file = dir_ / "deep.png";
   writeImage(file, image, PixelDepth::UInt16);
@@ -194,10 +239,9 @@ TEST_F(ImageFileTest, GrayPngReadsAsRgbaWithOpaqueAlpha) {
   ASSERT_EQ(image.height, 16);
   for (int i = 0; i < 256; ++i) {
     const Color4 c = image.color(i % 16, i / 16);
-    const float expected = i / 255.0f;
-    EXPECT_TRUE(c.r == expected && c.g == expected && c.b == expected && c.a == 1.0f)
-        << "gray " << i << " read as (" << c.r << ", " << c.g << ", " << c.b << ", " << c.a << "), expected ("
-        << expected << ", " << expected << ", " << expected << ", 1)";
+    EXPECT_TRUE(toUnorm8(c.r) == i && c.g == c.r && c.b == c.r && c.a == 1.0f)
+        << "gray " << i << " read as (" << str(c.r) << ", " << str(c.g) << ", " << str(c.b) << ", " << str(c.a)
+        << "), expected (" << i << ", " << i << ", " << i << ", 255)/255";
   }
 }
 
@@ -208,7 +252,10 @@ TEST_F(ImageFileTest, RgbPngReadsAsRgbaWithOpaqueAlpha) {
   const Image image = readImage(file);
   ASSERT_EQ(image.width, 2);
   EXPECT_TRUE(image.color(0, 0) == Color4(1, 0, 0, 1)) << "first pixel of an RGB PNG";
-  EXPECT_TRUE(image.color(1, 0) == Color4(0, 128 / 255.0f, 1, 1)) << "second pixel of an RGB PNG";
+  const Color4 second = image.color(1, 0);
+  EXPECT_TRUE(second.r == 0 && toUnorm8(second.g) == 128 && second.b == 1 && second.a == 1)
+      << "second pixel of an RGB PNG: (" << str(second.r) << ", " << str(second.g) << ", " << str(second.b)
+      << ", " << str(second.a) << "), expected (0, 128, 255, 255)/255";
 }
 
 TEST_F(ImageFileTest, RowZeroIsTheTop) {
@@ -228,9 +275,10 @@ TEST_F(ImageFileTest, RowZeroIsTheTop) {
 // ---- metadata ------------------------------------------------------------------
 
 TEST_F(ImageFileTest, MetadataRoundTripsInPngAndExr) {
-  const ImageMetadata metadata = {{"Description", "shadelab reference: ex01 parallelogram"},
-                                  {"Software", "shadelab test"},
-                                  {"shadelab_scene", "ex01/01_parallelogram"}};
+  // The keys the grader's references use, and a standard one.
+  const ImageMetadata metadata = {{"shadelab:renderer", "osmesa llvmpipe (LLVM 15.0.6, 256 bits) Mesa 22.3.6"},
+                                  {"shadelab:scene", "ex01/01_parallelogram"},
+                                  {"ImageDescription", "shadelab reference: ex01 parallelogram"}};
   for (const char* name : {"meta.png", "meta.exr"}) {
     const fs::path file = dir_ / name;
     writeImage(file, byteGridImage(), fs::path(name).extension() == ".exr" ? PixelDepth::Float : PixelDepth::UInt8,
