@@ -18,20 +18,23 @@ using namespace shadelab;
 
 namespace {
 
+bool drawsColoredMeshes(const Scene& s) {
+  return std::all_of(s.objects.begin(), s.objects.end(),
+                     [](const Object& o) { return o.draw != GlDraw::Parallelogram; });
+}
+
+// Every exercise-01 scene with a per-pixel twin (the lecture's parallelogram is
+// drawn by fixed code, so it has none).
 std::vector<fs::path> colorScenes() {
   std::vector<fs::path> files;
   for (const char* tree : {"exercises", "solutions"}) {
     const fs::path dir = fs::path(SHADELAB_SOURCE_ROOT) / tree / "01_color/scenes";
     if (!fs::is_directory(dir)) continue;
-    for (const auto& f : fs::directory_iterator(dir)) files.push_back(f.path());
+    for (const auto& f : fs::directory_iterator(dir))
+      if (drawsColoredMeshes(loadScene(f.path()))) files.push_back(f.path());
   }
   std::sort(files.begin(), files.end());
   return files;
-}
-
-bool drawsColoredMeshes(const Scene& s) {
-  return std::all_of(s.objects.begin(), s.objects.end(),
-                     [](const Object& o) { return o.draw != GlDraw::Parallelogram; });
 }
 
 const Implementation& solutions() {
@@ -47,7 +50,6 @@ TEST_P(Ex01Oracle, PerPixelMatchesMesaWithinOneLevel) {
   if (!fs::exists(fs::path(SHADELAB_BUILD_DIR) / "modules/shadelab_solutions.so"))
     GTEST_SKIP() << "no solutions/ in this tree (student kit)";
   Scene phong = loadScene(GetParam());
-  if (!drawsColoredMeshes(phong)) GTEST_SKIP() << "draws the lecture's parallelogram, which has no per-pixel twin";
   phong.pipeline = Pipeline::Phong;
   Scene gl = phong;
   gl.pipeline = Pipeline::Gl;
