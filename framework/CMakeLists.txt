@@ -9,6 +9,7 @@ target_link_libraries(shadelab_api INTERFACE glm::glm)
 set(SHADELAB_MODULE_ENTRY_SOURCES
   "${CMAKE_CURRENT_SOURCE_DIR}/module/abi_entry.cpp"
   "${CMAKE_CURRENT_SOURCE_DIR}/module/ex01_entry.cpp"
+  "${CMAKE_CURRENT_SOURCE_DIR}/module/ex02_entry.cpp"
   CACHE INTERNAL "Sources every implementation module includes")
 
 # shadelab::framework — scenes, meshes, images, GL contexts, pipelines.
@@ -22,6 +23,8 @@ add_library(shadelab_framework STATIC
   src/gbuffer.cpp
   src/pipeline_gl.cpp
   src/pipeline_phong.cpp
+  src/pipeline_gouraud.cpp
+  src/lighting_setup.cpp
   src/render.cpp
   src/implementation.cpp
   src/image.cpp

@@ -50,7 +50,7 @@ void main() {
   o_position_object = vec4(v_eye, u_object + 1.0);
   o_normal_triangle = vec4(v_normal, float(gl_PrimitiveID));
   o_weights = vec4(v_weights, 0.0);
-  o_uv = vec4(v_uv, 0.0, 0.0);
+  o_uv = vec4(v_uv, gl_FrontFacing ? 1.0 : 0.0, 0.0);
 }
 )";
 
@@ -152,10 +152,11 @@ GBufferSample GBuffer::sample(int x, int y) const {
   s.eye_normal = {nt[0], nt[1], nt[2]};
   s.weights = {w[0], w[1], w[2]};
   s.uv = {t[0], t[1]};
+  s.front_facing = t[2] > 0.5f;
   return s;
 }
 
-GBuffer rasterizeGBuffer(const GlApi& gl, const Scene& scene) {
+GBuffer rasterizeGBuffer(const GlApi& gl, const Scene& scene, const std::function<Mat3(std::size_t)>& normal_matrix) {
   GBuffer g;
   g.width = scene.width;
   g.height = scene.height;
@@ -188,11 +189,11 @@ GBuffer rasterizeGBuffer(const GlApi& gl, const Scene& scene) {
     const std::vector<float> data = expand(object.mesh, g.triangles.back());
     const Mat4 modelview = view * object.transform.matrix();
     const Mat4 mvp = projection * modelview;  // one product, as fixed-function GL forms it
-    const Mat4 normal_matrix = glm::transpose(glm::inverse(modelview));
+    const Mat4 normals = Mat4(normal_matrix(i));
     gl.glUniformMatrix4fv(gl.glGetUniformLocation(program.id(), "u_modelview"), 1, GL_FALSE, glm::value_ptr(modelview));
     gl.glUniformMatrix4fv(gl.glGetUniformLocation(program.id(), "u_mvp"), 1, GL_FALSE, glm::value_ptr(mvp));
     gl.glUniformMatrix4fv(gl.glGetUniformLocation(program.id(), "u_normal_matrix"), 1, GL_FALSE,
-                          glm::value_ptr(normal_matrix));
+                          glm::value_ptr(normals));
     gl.glUniform1f(gl.glGetUniformLocation(program.id(), "u_object"), static_cast<float>(i));
     gl.glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_STREAM_DRAW);
     gl.glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(data.size() / 11));

@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace shadelab::detail {
@@ -36,6 +37,7 @@ struct GBufferSample {
   Vec3 eye_normal{0};  // interpolated, not normalized
   Vec3 weights{0};     // perspective-correct barycentric weights
   Vec2 uv{0};
+  bool front_facing = true;
 };
 
 struct GBuffer {
@@ -46,6 +48,8 @@ struct GBuffer {
   GBufferSample sample(int x, int y) const;  // row 0 at the top
 };
 
-GBuffer rasterizeGBuffer(const GlApi& gl, const Scene& scene);
+// Normals are transformed by normal_matrix(object index): the framework's own
+// inverse transpose for unlit scenes, the student's normalMatrix (EX2.10) for lit ones.
+GBuffer rasterizeGBuffer(const GlApi& gl, const Scene& scene, const std::function<Mat3(std::size_t)>& normal_matrix);
 
 }  // namespace shadelab::detail

@@ -22,11 +22,18 @@ std::unique_ptr<Implementation> Implementation::load(const std::filesystem::path
   if (abi == nullptr || abi() != SHADELAB_MODULE_ABI)
     throw ImplementationError(module.string() +
                               ": built against other shadelab headers; rebuild it (cmake --build build)");
-  auto ex01 = reinterpret_cast<const Ex01Table* (*)()>(dlsym(impl->handle_, "shadelab_ex01_table"));
-  if (ex01 == nullptr)
-    throw ImplementationError(module.string() + ": has no exercise-01 table (shadelab_ex01_table)");
-  impl->ex01_ = ex01();
+  impl->ex01_ = impl->table<Ex01Table>("shadelab_ex01_table");
+  impl->ex02_ = impl->table<Ex02Table>("shadelab_ex02_table");
   return impl;
+}
+
+template <typename Table>
+const Table* Implementation::table(const char* symbol) const {
+  auto entry = reinterpret_cast<const Table* (*)()>(dlsym(handle_, symbol));
+  if (entry == nullptr)
+    throw ImplementationError(path_.string() + ": has no " + symbol +
+                              "; it was not built with the framework's module entries");
+  return entry();
 }
 
 Implementation::~Implementation() {

@@ -1,5 +1,6 @@
 // Framework internals: students need not read this.
 #include "gbuffer.h"
+#include "lighting_setup.h"
 #include "pipelines.h"
 #include "shadelab/student_error.h"
 
@@ -50,16 +51,24 @@ void forEachRowInParallel(int height, const ShadeRow& shade_row) {
 
 }  // namespace
 
-Image renderPhongPipeline(const GlApi& gl, const Scene& scene, const Implementation& impl) {
-  const GBuffer g = rasterizeGBuffer(gl, scene);
+Image renderPhongPipeline(const GlApi& gl, const Scene& original, const Implementation& impl) {
+  const Scene scene = original.lighting ? withStudentNormals(original, impl.ex02()) : original;
+  const Mat4 view = scene.camera.viewMatrix();
+  const GBuffer g = rasterizeGBuffer(gl, scene, [&](std::size_t i) {
+    const Mat4 modelview = view * scene.objects[i].transform.matrix();
+    return scene.lighting ? impl.ex02().normalMatrix(modelview) : glm::transpose(glm::inverse(Mat3(modelview)));
+  });
+  const std::vector<Light> lights = eyeSpaceLights(scene);
   Image image(scene.width, scene.height, scene.background);
-  const Ex01Table& ex = impl.ex01();
   forEachRowInParallel(scene.height, [&](int y) {
     for (int x = 0; x < scene.width; ++x) {
       const GBufferSample s = g.sample(x, y);
       if (s.object < 0) continue;
       const Object& object = scene.objects[s.object];
-      image.set(x, y, unlitColor(ex, scene, object, g.triangles[s.object][s.triangle], s.weights));
+      image.set(x, y, scene.lighting
+                          ? impl.ex02().shade({s.eye_position, s.eye_normal, s.front_facing}, object.material, lights,
+                                              scene.light_model, scene.specular_model)
+                          : unlitColor(impl.ex01(), scene, object, g.triangles[s.object][s.triangle], s.weights));
     }
   });
   return image;

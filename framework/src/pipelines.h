@@ -16,6 +16,9 @@ namespace shadelab::detail {
 Image renderGlPipeline(const GlApi& gl, const Scene& scene, const Implementation& impl,
                        std::vector<std::string>& gl_errors);
 
+// gouraud: the student's shade() per vertex; GL interpolates. Returns the 8-bit image.
+Image renderGouraudPipeline(const GlApi& gl, const Scene& scene, const Implementation& impl);
+
 // phong: GL rasterizes a G-buffer; the student's C++ shades every pixel.
 // Returns the unclamped float image the student produced (background included).
 Image renderPhongPipeline(const GlApi& gl, const Scene& scene, const Implementation& impl);

@@ -21,9 +21,8 @@ RenderResult renderScene(const Scene& scene, const Implementation& impl) {
       quantizeToUnorm8(result.image);  // what an 8-bit framebuffer would hold
       break;
     case Pipeline::Gouraud:
-      throw std::runtime_error(scene.file.string() +
-                               ": the gouraud pipeline shades vertices with exercise 02's lighting, "
-                               "which this build does not have yet; use \"gl\" or \"phong\"");
+      result.image = detail::renderGouraudPipeline(context->gl(), scene, impl);
+      break;
   }
   result.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return result;

@@ -8,6 +8,7 @@
 //     "size": [width, height],                 integers in [1, 4096]; default [256, 256]
 //     "pipeline": "gl" | "gouraud" | "phong",
 //     "shade_model": "smooth" | "flat",
+//     "specular_model": "blinn" | "phong",     which specular term shade() uses (gouraud/phong)
 //     "background": [r, g, b] or [r, g, b, a],
 //     "camera": {
 //       "projection": "orthographic" | "perspective",
@@ -34,7 +35,9 @@
 //                                              per-vertex colors when none are given
 //       "colors": [[r, g, b(, a)], ...],        one per mesh vertex
 //       "colors_ub": [[r, g, b], ...],          one per mesh vertex, integers in [0, 255]
-//       "draw": "parallelogram" | "colored_mesh_3f" | "colored_mesh_3ub"
+//       "draw": "parallelogram" | "colored_mesh_3f" | "colored_mesh_3ub"   (unlit gl scenes)
+//       "normals": "mesh" | "face" | "smooth"   the generator's, or computed by the
+//                                              student's faceNormal / smoothNormals
 //     }],
 //     "lighting": true | false,                default: whether "lights" is given
 //     "lights": [{                             at most 8, GL_LIGHT0 first
@@ -418,8 +421,8 @@ Scene Loader::load() const {
                          (parent.empty() ? std::string("the scene") : parent) +
                          "; JSON keeps only the last one, so remove or rename one of them");
   }
-  checkKeys(root, {"title", "description", "size", "pipeline", "shade_model", "background", "camera",
-                   "objects", "lighting", "lights", "light_model", "grading"});
+  checkKeys(root, {"title", "description", "size", "pipeline", "shade_model", "specular_model", "background",
+                   "camera", "objects", "lighting", "lights", "light_model", "grading"});
 
   Scene scene;
   scene.file = file_;
@@ -441,6 +444,10 @@ Scene Loader::load() const {
   if (auto n = member(root, "shade_model")) {
     scene.shade_model = choice<ex01::ShadeModel>(
         *n, {{"smooth", ex01::ShadeModel::Smooth}, {"flat", ex01::ShadeModel::Flat}});
+  }
+  if (auto n = member(root, "specular_model")) {
+    scene.specular_model = choice<ex02::SpecularModel>(
+        *n, {{"blinn", ex02::SpecularModel::Blinn}, {"phong", ex02::SpecularModel::Phong}});
   }
   if (auto n = member(root, "background")) scene.background = color(*n);
 
@@ -468,6 +475,11 @@ Scene Loader::load() const {
   }
   scene.lighting = lights.has_value();
   if (auto n = member(root, "lighting")) scene.lighting = boolean(*n);
+  if (scene.pipeline == Pipeline::Gouraud && !scene.lighting) {
+    fail(*member(root, "pipeline"),
+         "the gouraud pipeline shades every vertex with your shade() (exercise 02), so the scene needs "
+         "\"lights\"; an unlit scene uses \"gl\" or \"phong\"");
+  }
   if (auto n = member(root, "light_model")) scene.light_model = parseLightModel(*n);
   if (auto n = member(root, "grading")) scene.grading = parseGrading(*n);
   return scene;
@@ -558,8 +570,12 @@ Camera Loader::parseCamera(const Node& node, float aspect) const {
 
 Object Loader::parseObject(const Node& node) const {
   expectObject(node, "{\"mesh\": {\"kind\": \"cube\"}, \"color\": [1, 0, 0]}");
-  checkKeys(node, {"mesh", "transform", "material", "color", "colors", "colors_ub", "draw"});
+  checkKeys(node, {"mesh", "transform", "material", "color", "colors", "colors_ub", "draw", "normals"});
   Object object;
+  if (auto n = member(node, "normals")) {
+    object.normals = choice<NormalSource>(
+        *n, {{"mesh", NormalSource::Mesh}, {"face", NormalSource::Face}, {"smooth", NormalSource::Smooth}});
+  }
   if (auto n = member(node, "draw")) {
     object.draw = choice<GlDraw>(*n, {{"parallelogram", GlDraw::Parallelogram},
                                       {"colored_mesh_3f", GlDraw::ColoredMesh3f},

@@ -57,8 +57,32 @@ std::vector<std::string> requiredFunctions(const Scene& scene) {
     if (std::find(calls.begin(), calls.end(), f) == calls.end()) calls.push_back(f);
   };
   const bool flat = scene.shade_model == ex01::ShadeModel::Flat;
+  if (scene.pipeline == Pipeline::Gl && flat) need("EX1.4 setShadeModel");
+  if (scene.lighting) {
+    for (const auto& o : scene.objects) {
+      if (o.normals == NormalSource::Face) need("EX2.8 faceNormal");
+      if (o.normals == NormalSource::Smooth) need("EX2.9 smoothNormals");
+    }
+    if (scene.pipeline == Pipeline::Gl) {
+      for (const char* f : {"EX2.11 enableLighting", "EX2.12 setLightModel", "EX2.13 setLight", "EX2.14 setMaterial",
+                            "EX2.15 drawLitMesh"})
+        need(f);
+    } else {
+      need("EX2.10 normalMatrix");
+      need("EX2.7 shade");
+      // shade() is built from the term functions; a scene exercises the ones its lights use.
+      need("EX2.2 lambert");
+      need(scene.specular_model == ex02::SpecularModel::Blinn ? "EX2.4 blinnSpecular" : "EX2.3 phongSpecular");
+      if (scene.specular_model == ex02::SpecularModel::Phong) need("EX2.1 reflect");
+      for (const auto& l : scene.lights)
+        if (l.position.w != 0) {
+          need("EX2.5 distanceAttenuation");
+          if (l.spot_cutoff != 180) need("EX2.6 spotlightFactor");
+        }
+    }
+    return calls;
+  }
   if (scene.pipeline == Pipeline::Gl) {
-    if (flat) need("EX1.4 setShadeModel");
     for (const auto& o : scene.objects) switch (o.draw) {
         case GlDraw::Parallelogram: need("EX1.1 drawParallelogram"); break;
         case GlDraw::ColoredMesh3f: need("EX1.2 drawColoredMesh3f"); break;

@@ -17,7 +17,7 @@ namespace shadelab {
 // X(name): every function the framework uses. Add a name here to use it.
 #define SHADELAB_GL_FUNCTIONS(X)                                                          \
   X(glGetError) X(glGetString) X(glGetIntegerv) X(glFinish) X(glViewport) X(glClearColor) \
-  X(glClear) X(glEnable) X(glDisable) X(glDepthFunc) X(glMatrixMode) X(glLoadIdentity)    \
+  X(glClear) X(glEnable) X(glDisable) X(glDepthFunc) X(glCullFace) X(glMatrixMode) X(glLoadIdentity)    \
   X(glLoadMatrixf) X(glShadeModel) X(glColor4f) X(glColor4fv) X(glNormal3fv)             \
   X(glTexCoord2fv) X(glVertex3fv) X(glBegin) X(glEnd) X(glPixelStorei) X(glReadPixels)    \
   X(glReadBuffer) X(glDrawBuffers) X(glPushAttrib) X(glPopAttrib)                         \

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "shadelab/module/ex01_table.h"
+#include "shadelab/module/ex02_table.h"
 
 #include <filesystem>
 #include <memory>
@@ -28,12 +29,16 @@ class Implementation {
 
   const std::filesystem::path& path() const { return path_; }
   const Ex01Table& ex01() const { return *ex01_; }
+  const Ex02Table& ex02() const { return *ex02_; }
 
  private:
   Implementation() = default;
+  template <typename Table>
+  const Table* table(const char* symbol) const;
   std::filesystem::path path_;
   void* handle_ = nullptr;
   const Ex01Table* ex01_ = nullptr;
+  const Ex02Table* ex02_ = nullptr;
 };
 
 // Where `exercises`, `solutions` or an explicit path to a .so resolves to.

@@ -4,6 +4,8 @@
 #pragma once
 
 #include "shadelab/api/ex01_color.h"
+#include "shadelab/api/ex02_lighting.h"
+#include "shadelab/api/lighting_types.h"
 #include "shadelab/api/mesh.h"
 
 #include <filesystem>
@@ -48,36 +50,18 @@ struct Transform {
   Mat4 matrix() const;
 };
 
-struct Material {
-  Color4 ambient{0.2f, 0.2f, 0.2f, 1};
-  Color4 diffuse{0.8f, 0.8f, 0.8f, 1};
-  Color4 specular{0, 0, 0, 1};
-  Color4 emission{0, 0, 0, 1};
-  float shininess = 0;  // [0,128]
-};
-
-struct Light {
-  Vec4 position{0, 0, 1, 0};  // w = 0: directional; eye space after the camera's view
-  Color4 ambient{0, 0, 0, 1};
-  Color4 diffuse{0, 0, 0, 1};   // loadScene sets LIGHT0's to 1 when omitted, as GL does
-  Color4 specular{0, 0, 0, 1};  // likewise
-  Vec3 spot_direction{0, 0, -1};
-  float spot_exponent = 0;  // [0,128]
-  float spot_cutoff = 180;  // [0,90] or 180
-  float constant_attenuation = 1, linear_attenuation = 0, quadratic_attenuation = 0;  // >= 0
-};
-
-struct LightModel {
-  Color4 ambient{0.2f, 0.2f, 0.2f, 1};
-  bool local_viewer = false;
-  bool two_side = false;
-};
-
 // Which of the student's GL-track functions draws an object in the `gl` pipeline.
 enum class GlDraw {
   Parallelogram,   // ex01::drawParallelogram(object color)
   ColoredMesh3f,   // ex01::drawColoredMesh3f(mesh)
   ColoredMesh3ub,  // ex01::drawColoredMesh3ub(mesh)
+};
+
+// Where a lit object's vertex normals come from.
+enum class NormalSource {
+  Mesh,    // the generator's or the OBJ file's
+  Face,    // the student's faceNormal per triangle (EX2.8), vertices unshared
+  Smooth,  // the student's smoothNormals (EX2.9)
 };
 
 struct Object {
@@ -86,7 +70,8 @@ struct Object {
   Transform transform;
   Material material;
   Color4 color{1, 1, 1, 1};  // the object's single color (glColor), when it has no per-vertex colors
-  GlDraw draw = GlDraw::ColoredMesh3f;
+  GlDraw draw = GlDraw::ColoredMesh3f;  // unlit gl scenes; lit ones use ex02::drawLitMesh
+  NormalSource normals = NormalSource::Mesh;
 };
 
 struct Tolerance {
@@ -109,6 +94,7 @@ struct Scene {
   int width = 256, height = 256;
   Pipeline pipeline = Pipeline::Gl;
   ex01::ShadeModel shade_model = ex01::ShadeModel::Smooth;
+  ex02::SpecularModel specular_model = ex02::SpecularModel::Blinn;
   Color4 background{0, 0, 0, 1};
   Camera camera;
   std::vector<Object> objects;

@@ -1,0 +1,23 @@
+// Framework internals: students need not read this.
+// What every lit pipeline does before shading: compute the normals a scene asks
+// the student for, and move the lights into eye space as glLightfv would.
+#pragma once
+
+#include "shadelab/implementation.h"
+#include "shadelab/scene.h"
+
+#include <vector>
+
+namespace shadelab::detail {
+
+// A copy of `scene` whose objects with "normals": "face" | "smooth" carry the
+// normals the student's faceNormal (EX2.8) / smoothNormals (EX2.9) computed.
+// Face normals need their own vertices, so those meshes are unshared first.
+Scene withStudentNormals(const Scene& scene, const Ex02Table& ex);
+
+// Light positions through the view matrix, spot directions through its upper 3x3:
+// exactly what GL does to glLightfv(GL_POSITION / GL_SPOT_DIRECTION) when the
+// view is on the modelview stack (gl-numerics.md §1.5).
+std::vector<Light> eyeSpaceLights(const Scene& scene);
+
+}  // namespace shadelab::detail
