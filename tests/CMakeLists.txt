@@ -50,8 +50,20 @@ if(TARGET shadelab_solutions)
   add_dependencies(ex01_unit_tests shadelab_solutions)
 endif()
 
+shadelab_add_test(ex02_unit_tests
+  exercises/ex02_lighting_test.cpp
+  LABELS unit
+  LIBS shadelab::framework)
+target_compile_definitions(ex02_unit_tests PRIVATE SHADELAB_UNIT_IMPL="${SHADELAB_UNIT_IMPL}")
+add_dependencies(ex02_unit_tests shadelab_exercises)
+if(TARGET shadelab_solutions)
+  add_dependencies(ex02_unit_tests shadelab_solutions)
+endif()
+
 # A hostile implementation for the end-to-end tests (segfault, hang, abort, exit).
-shadelab_add_implementation(hostile_color modules/hostile_color.cpp)
+# Only exercise 01 misbehaves; exercise 02 is the untouched stubs.
+shadelab_add_implementation(hostile_color modules/hostile_color.cpp
+  "${PROJECT_SOURCE_DIR}/exercises/02_lighting/lighting.cpp")
 
 # The CLI end to end: run serially, each case renders every scene.
 shadelab_add_test(cli_tests
@@ -60,8 +72,18 @@ shadelab_add_test(cli_tests
   LIBS shadelab::framework)
 add_dependencies(cli_tests shadelab hostile_color)
 
+if(TARGET shadelab_solutions)
+  shadelab_add_test(mistakes_tests
+    e2e/mistakes_test.cpp
+    LABELS e2e
+    LIBS shadelab::framework)
+  add_dependencies(mistakes_tests shadelab
+    shadelab_mistake_NoNlGate shadelab_mistake_ReflectSignFlipped shadelab_mistake_NormalMatrixNotInverse)
+endif()
+
 shadelab_add_test(oracle_tests
   oracle/ex01_oracle_test.cpp
+  oracle/ex02_oracle_test.cpp
   LABELS oracle
   LIBS shadelab::framework)
 add_dependencies(oracle_tests shadelab_exercises)

@@ -1,6 +1,8 @@
 // Exercise 02 - Lighting: reference solution (instructors only).
 #include "shadelab/api/ex02_lighting.h"
 
+#include "../mistakes.h"
+
 #include <GL/gl.h>
 
 #include <algorithm>
@@ -30,17 +32,20 @@ GLenum beginMode(PrimitiveKind kind) {
 }
 }  // namespace
 
-Vec3 reflect(const Vec3& l, const Vec3& n) { return -l + 2.0f * glm::dot(n, l) * n; }
+Vec3 reflect(const Vec3& l, const Vec3& n) {
+  if (mistake(Mistake::ReflectSignFlipped)) return l - 2.0f * glm::dot(n, l) * n;
+  return -l + 2.0f * glm::dot(n, l) * n;
+}
 
 float lambert(const Vec3& n, const Vec3& l) { return std::max(glm::dot(n, l), 0.0f); }
 
 float phongSpecular(const Vec3& n, const Vec3& l, const Vec3& v, float shininess) {
-  if (!(glm::dot(n, l) > 0.0f)) return 0.0f;
+  if (!(glm::dot(n, l) > 0.0f) && !mistake(Mistake::NoNlGate)) return 0.0f;
   return power(std::max(glm::dot(reflect(l, n), v), 0.0f), shininess);
 }
 
 float blinnSpecular(const Vec3& n, const Vec3& l, const Vec3& v, float shininess) {
-  if (!(glm::dot(n, l) > 0.0f)) return 0.0f;
+  if (!(glm::dot(n, l) > 0.0f) && !mistake(Mistake::NoNlGate)) return 0.0f;
   const Vec3 h = safeNormalize(l + v);
   return power(std::max(glm::dot(n, h), 0.0f), shininess);
 }
@@ -100,7 +105,10 @@ std::vector<Vec3> smoothNormals(const Mesh& mesh) {
   return sums;
 }
 
-Mat3 normalMatrix(const Mat4& modelview) { return glm::transpose(glm::inverse(Mat3(modelview))); }
+Mat3 normalMatrix(const Mat4& modelview) {
+  if (mistake(Mistake::NormalMatrixNotInverse)) return Mat3(modelview);
+  return glm::transpose(glm::inverse(Mat3(modelview)));
+}
 
 void enableLighting(int light_count) {
   glEnable(GL_LIGHTING);

@@ -252,7 +252,8 @@ TEST_F(SceneLoader, ParsesTopLevelFields) {
   EXPECT_EQ(s.pipeline, Pipeline::Phong);
   EXPECT_EQ(s.shade_model, ex01::ShadeModel::Flat);
   EXPECT_EQ(s.background, Color4(0.25f, 0.5f, 0.75f, 1));
-  EXPECT_EQ(load(R"({"pipeline": "gouraud"})").pipeline, Pipeline::Gouraud);
+  EXPECT_EQ(load(R"({"pipeline": "gouraud", "lights": [{}]})").pipeline, Pipeline::Gouraud);
+  EXPECT_EQ(load(R"({"specular_model": "phong"})").specular_model, ex02::SpecularModel::Phong);
   EXPECT_EQ(load(R"({"background": [1, 0, 0, 0.5]})").background, Color4(1, 0, 0, 0.5f));
 }
 
@@ -630,4 +631,9 @@ TEST_F(SceneLoader, PositionsCountEscapesAndNonAsciiText) {
 }
 
 }  // namespace
+
+TEST_F(SceneLoader, GouraudNeedsLights) {
+  expectError("{\n  \"pipeline\": \"gouraud\"\n}", 2, 15, {"gouraud", "\"lights\"", "\"phong\""});
+}
+
 }  // namespace shadelab

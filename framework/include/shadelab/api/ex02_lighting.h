@@ -61,9 +61,10 @@ struct SurfacePoint {
 //       + sum over lights i of  att_i * spot_i * ( ambient_m * ambient_i
 //                                                  + lambert * diffuse_m * diffuse_i
 //                                                  + specular * specular_m * specular_i )
-//   - lights[i].position is in eye space; w = 0: directional toward (x,y,z), att = 1;
-//     w != 0: positional at xyz/w, att = distanceAttenuation(d, k0, k1, k2).
-//   - spot_i = spotlightFactor(...) with lights[i].spot_direction (eye space).
+//   - lights[i].position is in eye space; w = 0: directional toward (x,y,z), and
+//     att = spot = 1 (as Mesa does; a spot needs a position);
+//     w != 0: positional at xyz/w, att = distanceAttenuation(d, k0, k1, k2) and
+//     spot_i = spotlightFactor(-l, lights[i].spot_direction (eye space), ...).
 //   - v = normalize(-position) with model.local_viewer, else (0, 0, 1).
 //   - specular = blinnSpecular (OpenGL) or phongSpecular (the lecture), per `specular`.
 //   - model.two_side and a back-facing point: light it with -normal.

@@ -1,0 +1,53 @@
+// Running the shadelab CLI from the end-to-end tests.
+#pragma once
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace e2e {
+
+namespace fs = std::filesystem;
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+inline CommandResult runShadelab(const std::string& arguments) {
+  const std::string command = std::string(SHADELAB_BUILD_DIR) + "/shadelab " + arguments + " 2>&1";
+  CommandResult run;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return run;
+  std::array<char, 4096> buffer;
+  while (std::size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) run.output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+inline fs::path tempDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("shadelab-e2e-" + name + "-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+inline nlohmann::json readJson(const fs::path& file) {
+  std::ifstream in(file);
+  return nlohmann::json::parse(in);
+}
+
+inline fs::path moduleFile(const std::string& name) { return fs::path(SHADELAB_BUILD_DIR) / "modules" / (name + ".so"); }
+
+inline bool haveSolutions() { return fs::exists(moduleFile("shadelab_solutions")); }
+
+}  // namespace e2e

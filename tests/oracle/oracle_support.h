@@ -1,0 +1,69 @@
+// Shared by the oracle tests: load the solutions, list scenes, measure differences.
+#pragma once
+
+#include "shadelab/image.h"
+#include "shadelab/implementation.h"
+#include "shadelab/scene.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace oracle {
+
+namespace fs = std::filesystem;
+
+inline fs::path solutionsModule() { return fs::path(SHADELAB_BUILD_DIR) / "modules/shadelab_solutions.so"; }
+
+inline const shadelab::Implementation& solutions() {
+  static auto impl = shadelab::Implementation::load(solutionsModule());
+  return *impl;
+}
+
+// The scene files of one exercise (public and held-out) that `keep` accepts.
+inline std::vector<fs::path> scenesOf(const std::string& exercise,
+                                      const std::function<bool(const shadelab::Scene&)>& keep) {
+  std::vector<fs::path> files;
+  for (const char* tree : {"exercises", "solutions"}) {
+    const fs::path dir = fs::path(SHADELAB_SOURCE_ROOT) / tree / exercise / "scenes";
+    if (!fs::is_directory(dir)) continue;
+    for (const auto& f : fs::directory_iterator(dir))
+      if (keep(shadelab::loadScene(f.path()))) files.push_back(f.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// "name_exercises" / "name_solutions": a readable, unique test name.
+inline std::string testName(const fs::path& scene_file) {
+  return scene_file.stem().string() + "_" + scene_file.parent_path().parent_path().parent_path().filename().string();
+}
+
+struct Difference {
+  int max = 0;          // 8-bit steps
+  int x = 0, y = 0, channel = 0;
+  std::size_t covered = 0;  // pixels that differ from the background in `b`
+};
+
+inline Difference difference(const shadelab::Image& a, const shadelab::Image& b, const shadelab::Color4& background) {
+  Difference d;
+  for (std::size_t i = 0; i < a.pixels.size() && i < b.pixels.size(); ++i) {
+    const int e = std::abs(shadelab::toUnorm8(a.pixels[i]) - shadelab::toUnorm8(b.pixels[i]));
+    if (e > d.max) {
+      d.max = e;
+      d.x = static_cast<int>((i / 4) % a.width);
+      d.y = static_cast<int>((i / 4) / a.width);
+      d.channel = static_cast<int>(i % 4);
+    }
+    if (i % 4 == 0) {
+      const float* p = &b.pixels[i];
+      d.covered += p[0] != background.r || p[1] != background.g || p[2] != background.b;
+    }
+  }
+  return d;
+}
+
+}  // namespace oracle
