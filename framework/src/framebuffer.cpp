@@ -3,6 +3,8 @@
 
 #include "shadelab/gl_context.h"
 
+#include <glm/gtc/type_ptr.hpp>
+
 #include <string>
 
 namespace shadelab::detail {
@@ -32,6 +34,17 @@ std::vector<std::string> drainGlErrors(const GlApi& gl) {
 void checkGl(const GlApi& gl, const char* where) {
   auto errors = drainGlErrors(gl);
   if (!errors.empty()) throw GlError(std::string(where) + ": " + errors.front());
+}
+
+void beginFrame(const GlApi& gl, const Scene& scene) {
+  const Color4 bg = scene.background;
+  gl.glClearColor(bg.r, bg.g, bg.b, bg.a);
+  gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl.glEnable(GL_DEPTH_TEST);
+  gl.glDepthFunc(GL_LEQUAL);
+  gl.glMatrixMode(GL_PROJECTION);
+  gl.glLoadMatrixf(glm::value_ptr(scene.camera.projectionMatrix()));
+  gl.glMatrixMode(GL_MODELVIEW);
 }
 
 Framebuffer::Framebuffer(const GlApi& gl, int width, int height, GLenum color_format, int color_targets)

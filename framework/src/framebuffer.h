@@ -4,6 +4,7 @@
 
 #include "shadelab/gl_api.h"
 #include "shadelab/image.h"
+#include "shadelab/scene.h"
 
 #include <vector>
 
@@ -27,6 +28,11 @@ class Framebuffer {
   GLuint fbo_ = 0, depth_ = 0;
   std::vector<GLuint> colors_;
 };
+
+// What both fixed-function pipelines do first: clear to the scene's background,
+// depth test (LEQUAL, as the G-buffer), the scene's projection, then the
+// modelview stack selected for the caller.
+void beginFrame(const GlApi& gl, const Scene& scene);
 
 // Throws GlError if the context has an error flag set, naming `where`.
 void checkGl(const GlApi& gl, const char* where);

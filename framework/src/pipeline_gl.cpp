@@ -40,14 +40,7 @@ void drawLit(const GlApi& gl, const Scene& scene, const Ex02Table& ex, const Mat
 Image renderGlPipeline(const GlApi& gl, const Scene& scene, const Implementation& impl,
                        std::vector<std::string>& gl_errors) {
   Framebuffer fb(gl, scene.width, scene.height, GL_RGBA8, 1);
-  const Color4 bg = scene.background;
-  gl.glClearColor(bg.r, bg.g, bg.b, bg.a);
-  gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  gl.glEnable(GL_DEPTH_TEST);
-  gl.glDepthFunc(GL_LEQUAL);
-  gl.glMatrixMode(GL_PROJECTION);
-  gl.glLoadMatrixf(glm::value_ptr(scene.camera.projectionMatrix()));
-  gl.glMatrixMode(GL_MODELVIEW);
+  beginFrame(gl, scene);
   // Smooth is GL's default; only a flat scene needs the student's glShadeModel.
   if (scene.shade_model == ex01::ShadeModel::Flat) impl.ex01().setShadeModel(ex01::ShadeModel::Flat);
   const Mat4 view = scene.camera.viewMatrix();

@@ -38,15 +38,8 @@ Image renderGouraudPipeline(const GlApi& gl, const Scene& original, const Implem
   const std::vector<Light> lights = eyeSpaceLights(scene);
 
   Framebuffer fb(gl, scene.width, scene.height, GL_RGBA8, 1);
-  const Color4 bg = scene.background;
-  gl.glClearColor(bg.r, bg.g, bg.b, bg.a);
-  gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  gl.glEnable(GL_DEPTH_TEST);
-  gl.glDepthFunc(GL_LEQUAL);
+  beginFrame(gl, scene);
   gl.glShadeModel(scene.shade_model == ex01::ShadeModel::Flat ? GL_FLAT : GL_SMOOTH);
-  gl.glMatrixMode(GL_PROJECTION);
-  gl.glLoadMatrixf(glm::value_ptr(scene.camera.projectionMatrix()));
-  gl.glMatrixMode(GL_MODELVIEW);
   const Mat4 view = scene.camera.viewMatrix();
 
   for (const Object& object : scene.objects) {

@@ -6,8 +6,6 @@
 // A stub that throws NotImplemented fails its tests with "EX1.n name is not
 // implemented"; it never aborts the run. Expected values are computed here from
 // the contracts in shadelab/api/ex01_color.h, never by calling a reference.
-#include "shadelab/implementation.h"
-
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -23,60 +21,19 @@
 #include <string>
 #include <tuple>
 
+#include "unit_support.h"
+
 namespace shadelab {
 namespace {
 
 using Limits = std::numeric_limits<float>;
 
-// ---- the module under test ------------------------------------------------
-
-std::filesystem::path modulePath() {
-  const char* env = std::getenv("SHADELAB_IMPL");
-  return env != nullptr && *env != '\0' ? std::filesystem::path(env) : std::filesystem::path(SHADELAB_UNIT_IMPL);
-}
-
-// Loaded once, on first use (not during test discovery). Null with `error` set
-// when the module cannot be loaded.
-struct Loaded {
-  std::unique_ptr<Implementation> impl;
-  std::string error;
-};
-
-const Loaded& loaded() {
-  static const Loaded result = [] {
-    Loaded l;
-    try {
-      l.impl = Implementation::load(modulePath());
-    } catch (const std::exception& e) {
-      l.error = e.what();
-    }
-    return l;
-  }();
-  return result;
-}
-
-// Runs one test body against the module's table. A NotImplemented thrown by the
-// module becomes one failure naming the function; any other exception one
-// failure naming the test's tag. Assertions inside the body work as usual.
-template <typename Body>
-void runGuarded(const char* tag, Body body) {
-  const Loaded& l = loaded();
-  ASSERT_TRUE(l.impl != nullptr) << "cannot load " << modulePath() << ": " << l.error;
-  try {
-    body(l.impl->ex01());
-  } catch (const NotImplemented& e) {
-    ADD_FAILURE() << e.function() << " is not implemented";
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << tag << " threw an exception: " << e.what();
-  } catch (...) {
-    ADD_FAILURE() << tag << " threw an exception that is not a std::exception";
-  }
-}
+// ---- the module under test (unit_support.h) ---------------------------------
 
 // EX01_TEST(EX1_5_floatToUnorm8, Name) { ... uses `ex01` (const Ex01Table&) ... }
-#define EX01_TEST(suite, name)                                                    \
-  void suite##_##name##_Body(const Ex01Table& ex01);                              \
-  TEST(suite, name) { runGuarded(#suite, suite##_##name##_Body); }                \
+#define EX01_TEST(suite, name)                                                                  \
+  void suite##_##name##_Body(const Ex01Table& ex01);                                            \
+  TEST(suite, name) { unit::runGuarded(#suite, &Implementation::ex01, suite##_##name##_Body); } \
   void suite##_##name##_Body(const Ex01Table& ex01)
 
 // ---- how failures name their inputs ------------------------------------------
@@ -164,7 +121,8 @@ EX01_TEST(EX1_5_floatToUnorm8, EveryByteRoundTrips) {
   for (int k = 0; k <= 255; ++k) {
     const float c = static_cast<float>(k) / 255.0f;
     const int got = ex01.floatToUnorm8(c);
-    EXPECT_EQ(got, k) << "floatToUnorm8(" << str(c) << " = " << k << "/255) returned " << got << ", expected " << k;
+    EXPECT_EQ(got, k) << "floatToUnorm8(" << str(c) << " = " << k << "/255) returned " << got << ", expected "
+                      << k;
   }
 }
 
@@ -188,7 +146,8 @@ EX01_TEST(EX1_5_floatToUnorm8, RoundingBoundaries) {
 }
 
 EX01_TEST(EX1_5_floatToUnorm8, ClampsBelowZero) {
-  for (float c : {-Limits::denorm_min(), -1e-7f, -0.001f, -0.5f, -1.0f, -2.0f, -255.0f, -1e30f, Limits::lowest()})
+  for (float c :
+       {-Limits::denorm_min(), -1e-7f, -0.001f, -0.5f, -1.0f, -2.0f, -255.0f, -1e30f, Limits::lowest()})
     expectUnorm8Exactly(ex01, c, 0, "negative clamps to 0");
 }
 
@@ -246,8 +205,9 @@ EX01_TEST(EX1_6_unorm8ToFloat, EveryByteIsBOver255) {
     const float expected = static_cast<float>(b) / 255.0f;  // correctly rounded b / 255
     const float got = ex01.unorm8ToFloat(static_cast<std::uint8_t>(b));
     EXPECT_EQ(std::bit_cast<std::uint32_t>(got), std::bit_cast<std::uint32_t>(expected))
-        << "unorm8ToFloat(" << b << ") returned " << str(got) << ", expected " << b << " / 255.0f = "
-        << str(expected) << " (divide by 255.0f; multiplying by 1/255.0f rounds differently)";
+        << "unorm8ToFloat(" << b << ") returned " << str(got) << ", expected " << b
+        << " / 255.0f = " << str(expected)
+        << " (divide by 255.0f; multiplying by 1/255.0f rounds differently)";
   }
 }
 
@@ -255,7 +215,8 @@ EX01_TEST(EX1_6_unorm8ToFloat, InUnitIntervalAndIncreasing) {
   float previous = -1.0f;
   for (int b = 0; b <= 255; ++b) {
     const float got = ex01.unorm8ToFloat(static_cast<std::uint8_t>(b));
-    EXPECT_TRUE(got >= 0.0f && got <= 1.0f) << "unorm8ToFloat(" << b << ") = " << str(got) << " is not in [0, 1]";
+    EXPECT_TRUE(got >= 0.0f && got <= 1.0f)
+        << "unorm8ToFloat(" << b << ") = " << str(got) << " is not in [0, 1]";
     EXPECT_GT(got, previous) << "unorm8ToFloat(" << b << ") = " << str(got) << " is not above unorm8ToFloat("
                              << b - 1 << ") = " << str(previous);
     previous = got;
@@ -312,8 +273,8 @@ Weighted weightedSum(const Color4& c0, const Color4& c1, const Color4& c2, const
 }
 
 // Returns whether all four channels matched.
-bool expectInterpolated(const Ex01Table& ex01, const Color4& c0, const Color4& c1, const Color4& c2, const Vec3& w,
-                        const std::string& why) {
+bool expectInterpolated(const Ex01Table& ex01, const Color4& c0, const Color4& c1, const Color4& c2,
+                        const Vec3& w, const std::string& why) {
   const Weighted expected = weightedSum(c0, c1, c2, w);
   const Color4 got = ex01.interpolateSmooth(c0, c1, c2, w);
   static const char* channel = "rgba";
@@ -322,10 +283,10 @@ bool expectInterpolated(const Ex01Table& ex01, const Color4& c0, const Color4& c
     const double tolerance = 1e-6 * expected.scale[i] + Limits::denorm_min();
     const bool channel_ok = std::fabs(got[i] - expected.value[i]) <= tolerance;
     ok = ok && channel_ok;
-    EXPECT_TRUE(channel_ok)
-        << "interpolateSmooth(c0 = " << str(c0) << ", c1 = " << str(c1) << ", c2 = " << str(c2)
-        << ", weights = " << str(w) << ")." << channel[i] << " returned " << str(got[i]) << ", expected "
-        << expected.value[i] << " = w.x*c0 + w.y*c1 + w.z*c2 (within 1e-6 relative) [" << why << "]";
+    EXPECT_TRUE(channel_ok) << "interpolateSmooth(c0 = " << str(c0) << ", c1 = " << str(c1)
+                            << ", c2 = " << str(c2) << ", weights = " << str(w) << ")." << channel[i]
+                            << " returned " << str(got[i]) << ", expected " << expected.value[i]
+                            << " = w.x*c0 + w.y*c1 + w.z*c2 (within 1e-6 relative) [" << why << "]";
   }
   return ok;
 }
@@ -333,9 +294,9 @@ bool expectInterpolated(const Ex01Table& ex01, const Color4& c0, const Color4& c
 void expectExactly(const Ex01Table& ex01, const Color4& c0, const Color4& c1, const Color4& c2, const Vec3& w,
                    const Color4& expected, const std::string& why) {
   const Color4 got = ex01.interpolateSmooth(c0, c1, c2, w);
-  EXPECT_TRUE(got == expected) << "interpolateSmooth(c0 = " << str(c0) << ", c1 = " << str(c1) << ", c2 = "
-                               << str(c2) << ", weights = " << str(w) << ") returned " << str(got)
-                               << ", expected exactly " << str(expected) << " [" << why << "]";
+  EXPECT_TRUE(got == expected) << "interpolateSmooth(c0 = " << str(c0) << ", c1 = " << str(c1)
+                               << ", c2 = " << str(c2) << ", weights = " << str(w) << ") returned "
+                               << str(got) << ", expected exactly " << str(expected) << " [" << why << "]";
 }
 
 const Color4 kRed{1, 0, 0, 1}, kGreen{0, 1, 0, 0.5f}, kBlue{0, 0, 1, 0};
@@ -354,15 +315,18 @@ EX01_TEST(EX1_8_interpolateSmooth, Centroid) {
   expectInterpolated(ex01, kRed, kGreen, kBlue, {third, third, third}, "centroid");
   expectInterpolated(ex01, kOdd0, kOdd1, kOdd2, {third, third, third}, "centroid");
   const Color4 got = ex01.interpolateSmooth(kRed, kGreen, kBlue, {third, third, third});
-  EXPECT_NEAR(got.r, 1.0 / 3.0, 1e-6) << "centroid of red, green, blue: r = " << str(got.r) << ", expected 1/3";
+  EXPECT_NEAR(got.r, 1.0 / 3.0, 1e-6)
+      << "centroid of red, green, blue: r = " << str(got.r) << ", expected 1/3";
   EXPECT_NEAR(got.a, 0.5, 1e-6) << "centroid of alphas 1, 0.5, 0: a = " << str(got.a) << ", expected 0.5";
 }
 
 EX01_TEST(EX1_8_interpolateSmooth, AlphaIsInterpolated) {
   const Color4 c0{0, 0, 0, 0}, c1{0, 0, 0, 1}, c2{0, 0, 0, 0.25f};
-  expectInterpolated(ex01, c0, c1, c2, {0.5f, 0.25f, 0.25f}, "alpha only: 0.5*0 + 0.25*1 + 0.25*0.25 = 0.3125");
+  expectInterpolated(ex01, c0, c1, c2, {0.5f, 0.25f, 0.25f},
+                     "alpha only: 0.5*0 + 0.25*1 + 0.25*0.25 = 0.3125");
   const Color4 got = ex01.interpolateSmooth(c0, c1, c2, {0.5f, 0.25f, 0.25f});
-  EXPECT_EQ(got.a, 0.3125f) << "alpha 0.5*0 + 0.25*1 + 0.25*0.25 returned " << str(got.a) << ", expected 0.3125";
+  EXPECT_EQ(got.a, 0.3125f) << "alpha 0.5*0 + 0.25*1 + 0.25*0.25 returned " << str(got.a)
+                            << ", expected 0.3125";
 }
 
 EX01_TEST(EX1_8_interpolateSmooth, EdgeMidpoints) {
@@ -416,8 +380,8 @@ EX01_TEST(EX1_8_interpolateSmooth, MatchesWeightedSumOnRandomInputs) {
 // EX1.1-EX1.4 issue GL calls and need a context; the scene grading covers
 // them. Here only the table is checked.
 TEST(EX1_GL_table, EveryEntryIsSet) {
-  const Loaded& l = loaded();
-  ASSERT_TRUE(l.impl != nullptr) << "cannot load " << modulePath() << ": " << l.error;
+  const unit::Loaded& l = unit::loaded();
+  ASSERT_TRUE(l.impl != nullptr) << "cannot load " << unit::modulePath() << ": " << l.error;
   const Ex01Table& t = l.impl->ex01();
   EXPECT_NE(t.drawParallelogram, nullptr) << "EX1.1 drawParallelogram";
   EXPECT_NE(t.drawColoredMesh3f, nullptr) << "EX1.2 drawColoredMesh3f";

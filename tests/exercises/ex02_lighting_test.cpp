@@ -35,7 +35,7 @@
 #include <utility>
 #include <vector>
 
-#include "shadelab/implementation.h"
+#include "unit_support.h"
 
 namespace shadelab {
 namespace {
@@ -50,60 +50,18 @@ constexpr double kRel = 1e-5;        // relative tolerance of a float32 formula 
 constexpr double kBaseError = 5e-7;  // absolute error of a float dot of unit vectors (~4 ulps at 1)
 constexpr double kVectorTol = 2e-6;  // per component, for unit-size float vector results
 
-// ---- the module under test ------------------------------------------------
+// ---- the module under test (unit_support.h) ---------------------------------
 
-std::filesystem::path modulePath() {
-  const char* env = std::getenv("SHADELAB_IMPL");
-  return env != nullptr && *env != '\0' ? std::filesystem::path(env)
-                                        : std::filesystem::path(SHADELAB_UNIT_IMPL);
-}
-
-// Loaded once, on first use (not during test discovery). Null with `error` set
-// when the module cannot be loaded.
-struct Loaded {
-  std::unique_ptr<Implementation> impl;
-  std::string error;
-};
-
-const Loaded& loaded() {
-  static const Loaded result = [] {
-    Loaded l;
-    try {
-      l.impl = Implementation::load(modulePath());
-    } catch (const std::exception& e) {
-      l.error = e.what();
-    }
-    return l;
-  }();
-  return result;
-}
-
-// Runs one test body against the module's table. A NotImplemented thrown by the
-// module becomes one failure naming the function; any other exception one
-// failure naming the test's tag. Assertions inside the body work as usual.
 std::mt19937& rng();
 void reseed();
 
-template <typename Body>
-void runGuarded(const char* tag, Body body) {
-  const Loaded& l = loaded();
-  ASSERT_TRUE(l.impl != nullptr) << "cannot load " << modulePath() << ": " << l.error;
-  reseed();
-  try {
-    body(l.impl->ex02());
-  } catch (const NotImplemented& e) {
-    ADD_FAILURE() << e.function() << " is not implemented";
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << tag << " threw an exception: " << e.what();
-  } catch (...) {
-    ADD_FAILURE() << tag << " threw an exception that is not a std::exception";
-  }
-}
-
 // EX02_TEST(EX2_1_reflect, Name) { ... uses `ex02` (const Ex02Table&) ... }
-#define EX02_TEST(suite, name)                                     \
-  void suite##_##name##_Body(const Ex02Table& ex02);               \
-  TEST(suite, name) { runGuarded(#suite, suite##_##name##_Body); } \
+#define EX02_TEST(suite, name)                                              \
+  void suite##_##name##_Body(const Ex02Table& ex02);                        \
+  TEST(suite, name) {                                                       \
+    reseed();                                                               \
+    unit::runGuarded(#suite, &Implementation::ex02, suite##_##name##_Body); \
+  }                                                                         \
   void suite##_##name##_Body(const Ex02Table& ex02)
 
 // ---- how failures name their inputs ------------------------------------------
@@ -1575,8 +1533,8 @@ EX02_TEST(EX2_10_normalMatrix, KeepsNormalsPerpendicular) {
 // EX2.11-EX2.15 issue GL calls and need a context; the scene grading covers
 // them. Here only the table is checked.
 TEST(EX2_GL_table, EveryEntryIsSet) {
-  const Loaded& l = loaded();
-  ASSERT_TRUE(l.impl != nullptr) << "cannot load " << modulePath() << ": " << l.error;
+  const unit::Loaded& l = unit::loaded();
+  ASSERT_TRUE(l.impl != nullptr) << "cannot load " << unit::modulePath() << ": " << l.error;
   const Ex02Table& t = l.impl->ex02();
   EXPECT_NE(t.reflect, nullptr) << "EX2.1 reflect";
   EXPECT_NE(t.lambert, nullptr) << "EX2.2 lambert";
