@@ -2,4 +2,5 @@
 # A new exercise adds its folder's sources here (and to solutions/CMakeLists.txt).
 shadelab_add_implementation(shadelab_exercises
   01_color/color.cpp
-  02_lighting/lighting.cpp)
+  02_lighting/lighting.cpp
+  03_texture/texture.cpp)

@@ -10,6 +10,7 @@ set(SHADELAB_MODULE_ENTRY_SOURCES
   "${CMAKE_CURRENT_SOURCE_DIR}/module/abi_entry.cpp"
   "${CMAKE_CURRENT_SOURCE_DIR}/module/ex01_entry.cpp"
   "${CMAKE_CURRENT_SOURCE_DIR}/module/ex02_entry.cpp"
+  "${CMAKE_CURRENT_SOURCE_DIR}/module/ex03_entry.cpp"
   CACHE INTERNAL "Sources every implementation module includes")
 
 # shadelab::framework — scenes, meshes, images, GL contexts, pipelines.

@@ -1,7 +1,8 @@
 # The reference implementation (instructor only; not in the student kit).
 set(SHADELAB_SOLUTION_SOURCES
   01_color/color.cpp
-  02_lighting/lighting.cpp)
+  02_lighting/lighting.cpp
+  03_texture/texture.cpp)
 shadelab_add_implementation(shadelab_solutions ${SHADELAB_SOLUTION_SOURCES})
 
 # One module per known mistake (mistakes.h): the reference with that one bug.

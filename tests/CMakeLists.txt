@@ -61,9 +61,10 @@ if(TARGET shadelab_solutions)
 endif()
 
 # A hostile implementation for the end-to-end tests (segfault, hang, abort, exit).
-# Only exercise 01 misbehaves; exercise 02 is the untouched stubs.
+# Only exercise 01 misbehaves; exercises 02 and 03 are the untouched stubs.
 shadelab_add_implementation(hostile_color modules/hostile_color.cpp
-  "${PROJECT_SOURCE_DIR}/exercises/02_lighting/lighting.cpp")
+  "${PROJECT_SOURCE_DIR}/exercises/02_lighting/lighting.cpp"
+  "${PROJECT_SOURCE_DIR}/exercises/03_texture/texture.cpp")
 
 # The CLI end to end: run serially, each case renders every scene.
 shadelab_add_test(cli_tests

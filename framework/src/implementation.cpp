@@ -24,6 +24,7 @@ std::unique_ptr<Implementation> Implementation::load(const std::filesystem::path
                               ": built against other shadelab headers; rebuild it (cmake --build build)");
   impl->ex01_ = impl->table<Ex01Table>("shadelab_ex01_table");
   impl->ex02_ = impl->table<Ex02Table>("shadelab_ex02_table");
+  impl->ex03_ = impl->table<Ex03Table>("shadelab_ex03_table");
   return impl;
 }
 

@@ -5,6 +5,7 @@
 
 #include "shadelab/module/ex01_table.h"
 #include "shadelab/module/ex02_table.h"
+#include "shadelab/module/ex03_table.h"
 
 #include <filesystem>
 #include <memory>
@@ -30,6 +31,7 @@ class Implementation {
   const std::filesystem::path& path() const { return path_; }
   const Ex01Table& ex01() const { return *ex01_; }
   const Ex02Table& ex02() const { return *ex02_; }
+  const Ex03Table& ex03() const { return *ex03_; }
 
  private:
   Implementation() = default;
@@ -39,6 +41,7 @@ class Implementation {
   void* handle_ = nullptr;
   const Ex01Table* ex01_ = nullptr;
   const Ex02Table* ex02_ = nullptr;
+  const Ex03Table* ex03_ = nullptr;
 };
 
 // Where `exercises`, `solutions` or an explicit path to a .so resolves to.

@@ -4,6 +4,6 @@
 #pragma once
 
 // Bump when any exercise table or API type changes layout.
-#define SHADELAB_MODULE_ABI 2
+#define SHADELAB_MODULE_ABI 3
 
 extern "C" int shadelab_module_abi();

@@ -1,0 +1,286 @@
+// Exercise 03 - Texture: reference solution (instructors only).
+#include "shadelab/api/ex03_texture.h"
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace shadelab::ex03 {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+// floor() of a coordinate as a 64-bit index; NaN/Inf count as 0, and the
+// value is clamped far from int64 overflow (wrapping makes the rest exact).
+long long floorIndex(double u) {
+  if (!std::isfinite(u)) return 0;
+  return static_cast<long long>(std::floor(std::clamp(u, -1e15, 1e15)));
+}
+
+double finiteOrZero(float v) { return std::isfinite(v) ? v : 0.0; }
+
+Color4 fetch(const Texture& t, long long i, long long j, WrapMode ws, WrapMode wt, const Color4& border) {
+  const int x = wrapIndex(i, t.width, ws), y = wrapIndex(j, t.height, wt);
+  return x < 0 || y < 0 ? border : t.texel(x, y);
+}
+
+Color4 sampleWith(Filter filter, const Texture& t, const Vec2& st, const SamplerState& s) {
+  return filter == Filter::Nearest ? sampleNearest(t, st, s.wrap_s, s.wrap_t, s.border)
+                                   : sampleBilinear(t, st, s.wrap_s, s.wrap_t, s.border);
+}
+
+GLint glWrap(WrapMode m) {
+  switch (m) {
+    case WrapMode::Repeat: return GL_REPEAT;
+    case WrapMode::ClampToEdge: return GL_CLAMP_TO_EDGE;
+    case WrapMode::MirroredRepeat: return GL_MIRRORED_REPEAT;
+    case WrapMode::ClampToBorder: return GL_CLAMP_TO_BORDER;
+  }
+  return GL_REPEAT;
+}
+
+GLint glMinFilter(Filter min, MipFilter mip) {
+  const bool linear = min == Filter::Linear;
+  switch (mip) {
+    case MipFilter::None: return linear ? GL_LINEAR : GL_NEAREST;
+    case MipFilter::Nearest: return linear ? GL_LINEAR_MIPMAP_NEAREST : GL_NEAREST_MIPMAP_NEAREST;
+    case MipFilter::Linear: return linear ? GL_LINEAR_MIPMAP_LINEAR : GL_NEAREST_MIPMAP_LINEAR;
+  }
+  return GL_NEAREST;
+}
+
+GLenum beginMode(PrimitiveKind kind) {
+  switch (kind) {
+    case PrimitiveKind::Triangles: return GL_TRIANGLES;
+    case PrimitiveKind::Quads: return GL_QUADS;
+    case PrimitiveKind::Polygon: return GL_POLYGON;
+  }
+  return GL_TRIANGLES;
+}
+}  // namespace
+
+int wrapIndex(long long i, int size, WrapMode mode) {
+  const long long n = size;
+  switch (mode) {
+    case WrapMode::Repeat: return static_cast<int>(((i % n) + n) % n);
+    case WrapMode::ClampToEdge: return static_cast<int>(std::clamp(i, 0LL, n - 1));
+    case WrapMode::MirroredRepeat: {
+      const long long m = ((i % (2 * n)) + 2 * n) % (2 * n);
+      return static_cast<int>(m < n ? m : 2 * n - 1 - m);
+    }
+    case WrapMode::ClampToBorder: return i < 0 || i >= n ? -1 : static_cast<int>(i);
+  }
+  return 0;
+}
+
+Color4 sampleNearest(const Texture& t, const Vec2& st, WrapMode ws, WrapMode wt, const Color4& border) {
+  return fetch(t, floorIndex(finiteOrZero(st.x) * t.width), floorIndex(finiteOrZero(st.y) * t.height), ws, wt,
+               border);
+}
+
+Color4 sampleBilinear(const Texture& t, const Vec2& st, WrapMode ws, WrapMode wt, const Color4& border) {
+  const double u = finiteOrZero(st.x) * t.width - 0.5, v = finiteOrZero(st.y) * t.height - 0.5;
+  const long long i0 = floorIndex(u), j0 = floorIndex(v);
+  const float a = static_cast<float>(u - std::floor(u)), b = static_cast<float>(v - std::floor(v));
+  const Color4 t00 = fetch(t, i0, j0, ws, wt, border), t10 = fetch(t, i0 + 1, j0, ws, wt, border);
+  const Color4 t01 = fetch(t, i0, j0 + 1, ws, wt, border), t11 = fetch(t, i0 + 1, j0 + 1, ws, wt, border);
+  return (1 - a) * (1 - b) * t00 + a * (1 - b) * t10 + (1 - a) * b * t01 + a * b * t11;
+}
+
+Texture halveTexture(const Texture& level) {
+  Texture out;
+  out.width = std::max(1, level.width / 2);
+  out.height = std::max(1, level.height / 2);
+  out.texels.resize(static_cast<std::size_t>(out.width) * out.height);
+  const int dx = level.width > 1 ? 1 : 0, dy = level.height > 1 ? 1 : 0;
+  const float count = static_cast<float>((dx + 1) * (dy + 1));
+  for (int j = 0; j < out.height; ++j)
+    for (int i = 0; i < out.width; ++i) {
+      const int x = (dx + 1) * i, y = (dy + 1) * j;
+      Color4 sum = level.texel(x, y);
+      if (dx) sum += level.texel(x + 1, y);
+      if (dy) sum += level.texel(x, y + 1);
+      if (dx && dy) sum += level.texel(x + 1, y + 1);
+      out.texels[static_cast<std::size_t>(j) * out.width + i] = sum / count;
+    }
+  return out;
+}
+
+float levelOfDetail(const Vec2& dx, const Vec2& dy, int width, int height) {
+  const float rx = std::hypot(dx.x * width, dx.y * height), ry = std::hypot(dy.x * width, dy.y * height);
+  return std::log2(std::max(rx, ry));
+}
+
+Color4 sampleTexture(const std::vector<Texture>& levels, const SamplerState& s, const Vec2& st, float lambda) {
+  if (!(lambda > 0.0f)) return sampleWith(s.mag, levels[0], st, s);
+  const int last = static_cast<int>(levels.size()) - 1;
+  switch (s.mip) {
+    case MipFilter::None: return sampleWith(s.min, levels[0], st, s);
+    case MipFilter::Nearest: {
+      const int d = lambda <= 0.5f ? 0 : static_cast<int>(std::ceil(lambda + 0.5f)) - 1;
+      return sampleWith(s.min, levels[std::min(d, last)], st, s);
+    }
+    case MipFilter::Linear: {
+      const float whole = std::floor(lambda);
+      const int d = static_cast<int>(std::min<float>(whole, static_cast<float>(last)));
+      if (d >= last) return sampleWith(s.min, levels[last], st, s);
+      const float f = lambda - whole;
+      return (1 - f) * sampleWith(s.min, levels[d], st, s) + f * sampleWith(s.min, levels[d + 1], st, s);
+    }
+  }
+  return sampleWith(s.min, levels[0], st, s);
+}
+
+int nearestPowerOfTwo(int n) {
+  int power = 1;
+  while (power * 2 <= n) power *= 2;
+  return 2 * n >= 3 * power ? power * 2 : power;
+}
+
+Texture8 scaleImage(const Texture8& in, int out_w, int out_h) {
+  constexpr int kComponents = 4;
+  const int in_w = in.width, in_h = in.height;
+  std::vector<unsigned short> data(in.rgba.size());  // GLU works in 16 bits: b * 257
+  for (std::size_t k = 0; k < data.size(); ++k) data[k] = static_cast<unsigned short>(in.rgba[k] * 257);
+  std::vector<unsigned short> out(static_cast<std::size_t>(out_w) * out_h * kComponents);
+
+  if (in_w == 2 * out_w && in_h == 2 * out_h) {  // GLU's halveImage: rounded integer mean
+    for (int i = 0; i < out_h; ++i)
+      for (int j = 0; j < out_w; ++j)
+        for (int k = 0; k < kComponents; ++k) {
+          auto at = [&](int y, int x) { return int(data[(std::size_t(y) * in_w + x) * kComponents + k]); };
+          out[(std::size_t(i) * out_w + j) * kComponents + k] = static_cast<unsigned short>(
+              (at(2 * i, 2 * j) + at(2 * i, 2 * j + 1) + at(2 * i + 1, 2 * j) + at(2 * i + 1, 2 * j + 1) + 2) / 4);
+        }
+  } else {  // GLU's scale_internal: an area-weighted box, in float, indices wrapping
+    const float conv_x = float(in_w) / float(out_w), conv_y = float(in_h) / float(out_h);
+    const float half_x = conv_x / 2, half_y = conv_y / 2;
+    for (int i = 0; i < out_h; ++i) {
+      const float cy = conv_y * (float(i) + 0.5f);
+      const float low_y = in_h > out_h ? cy - half_y : cy - 0.5f;
+      const float high_y = in_h > out_h ? cy + half_y : cy + 0.5f;
+      for (int j = 0; j < out_w; ++j) {
+        const float cx = conv_x * (float(j) + 0.5f);
+        const float low_x = in_w > out_w ? cx - half_x : cx - 0.5f;
+        const float high_x = in_w > out_w ? cx + half_x : cx + 0.5f;
+        float totals[kComponents] = {0, 0, 0, 0};
+        float area = 0;
+        float y = low_y;
+        int y_int = int(std::floor(y));
+        while (y < high_y) {
+          const int y_index = (y_int + in_h) % in_h;
+          const float y_percent = high_y < float(y_int + 1) ? high_y - y : float(y_int + 1) - y;
+          float x = low_x;
+          int x_int = int(std::floor(x));
+          while (x < high_x) {
+            const int x_index = (x_int + in_w) % in_w;
+            const float x_percent = high_x < float(x_int + 1) ? high_x - x : float(x_int + 1) - x;
+            const float percent = x_percent * y_percent;
+            area += percent;
+            for (int k = 0; k < kComponents; ++k)
+              totals[k] += float(data[(std::size_t(y_index) * in_w + x_index) * kComponents + k]) * percent;
+            ++x_int;
+            x = float(x_int);
+          }
+          ++y_int;
+          y = float(y_int);
+        }
+        for (int k = 0; k < kComponents; ++k)
+          out[(std::size_t(i) * out_w + j) * kComponents + k] = static_cast<unsigned short>((totals[k] + 0.5f) / area);
+      }
+    }
+  }
+  Texture8 result{out_w, out_h, std::vector<std::uint8_t>(out.size())};
+  for (std::size_t k = 0; k < out.size(); ++k) result.rgba[k] = static_cast<std::uint8_t>(out[k] >> 8);
+  return result;
+}
+
+Vec2 sphereMapping(const Vec3& p) {
+  double s = std::atan2(double(p.y), double(p.x)) / (2 * kPi);
+  if (s < 0) s += 1;
+  if (s >= 1) s = 0;
+  const double z = std::clamp(double(p.z), -1.0, 1.0);
+  return {static_cast<float>(s), static_cast<float>(0.5 + std::asin(z) / kPi)};
+}
+
+Color4 textureEnvironment(EnvMode mode, const Color4& f, const Color4& c) {
+  switch (mode) {
+    case EnvMode::Modulate: return f * c;
+    case EnvMode::Replace: return c;
+    case EnvMode::Decal: return {Vec3(f) * (1 - c.a) + Vec3(c) * c.a, f.a};
+  }
+  return f;
+}
+
+CubeFace cubeMapFace(const Vec3& d, Vec2& st) {
+  const float ax = std::fabs(d.x), ay = std::fabs(d.y), az = std::fabs(d.z);
+  CubeFace face;
+  float sc, tc, ma;
+  if (ax >= ay && ax >= az) {
+    face = d.x >= 0 ? CubeFace::PositiveX : CubeFace::NegativeX;
+    sc = d.x >= 0 ? -d.z : d.z, tc = -d.y, ma = ax;
+  } else if (ay >= az) {
+    face = d.y >= 0 ? CubeFace::PositiveY : CubeFace::NegativeY;
+    sc = d.x, tc = d.y >= 0 ? d.z : -d.z, ma = ay;
+  } else {
+    face = d.z >= 0 ? CubeFace::PositiveZ : CubeFace::NegativeZ;
+    sc = d.z >= 0 ? d.x : -d.x, tc = -d.y, ma = az;
+  }
+  st = {(sc / ma + 1) / 2, (tc / ma + 1) / 2};
+  return face;
+}
+
+unsigned createTexture(const std::vector<Texture8>& levels, const SamplerState& s) {
+  GLuint name = 0;
+  glGenTextures(1, &name);
+  glBindTexture(GL_TEXTURE_2D, name);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  for (std::size_t level = 0; level < levels.size(); ++level)
+    glTexImage2D(GL_TEXTURE_2D, static_cast<GLint>(level), GL_RGBA8, levels[level].width, levels[level].height, 0,
+                 GL_RGBA, GL_UNSIGNED_BYTE, levels[level].rgba.data());
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, static_cast<GLint>(levels.size()) - 1);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, s.mag == Filter::Linear ? GL_LINEAR : GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, glMinFilter(s.min, s.mip));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, glWrap(s.wrap_s));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, glWrap(s.wrap_t));
+  glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, &s.border[0]);
+  return name;
+}
+
+void setTextureEnvironment(EnvMode mode) {
+  glEnable(GL_TEXTURE_2D);
+  const GLint env = mode == EnvMode::Modulate ? GL_MODULATE : mode == EnvMode::Replace ? GL_REPLACE : GL_DECAL;
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, env);
+}
+
+void drawTexturedMesh(const Mesh& mesh) {
+  glBegin(beginMode(mesh.primitive));
+  for (std::uint32_t i : mesh.indices) {
+    const Vec2& uv = mesh.texcoords[i];
+    glTexCoord2f(uv.x, uv.y);
+    if (!mesh.normals.empty()) glNormal3f(mesh.normals[i].x, mesh.normals[i].y, mesh.normals[i].z);
+    glVertex3f(mesh.positions[i].x, mesh.positions[i].y, mesh.positions[i].z);
+  }
+  glEnd();
+}
+
+unsigned createCubeMap(const std::array<Texture8, 6>& faces) {
+  GLuint name = 0;
+  glGenTextures(1, &name);
+  glBindTexture(GL_TEXTURE_CUBE_MAP, name);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  for (int f = 0; f < 6; ++f)
+    glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, GL_RGBA8, faces[f].width, faces[f].height, 0, GL_RGBA,
+                 GL_UNSIGNED_BYTE, faces[f].rgba.data());
+  glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+  return name;
+}
+
+}  // namespace shadelab::ex03
