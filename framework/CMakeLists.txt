@@ -26,9 +26,11 @@ add_library(shadelab_framework STATIC
   src/pipeline_phong.cpp
   src/pipeline_gouraud.cpp
   src/lighting_setup.cpp
+  src/texture_setup.cpp
   src/render.cpp
   src/implementation.cpp
   src/image.cpp
+  src/texture_images.cpp
   src/atomic_file.cpp
   src/meshes.cpp
   src/obj_loader.cpp

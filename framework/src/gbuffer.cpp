@@ -46,11 +46,13 @@ layout(location = 0) out vec4 o_position_object;
 layout(location = 1) out vec4 o_normal_triangle;
 layout(location = 2) out vec4 o_weights;
 layout(location = 3) out vec4 o_uv;
+layout(location = 4) out vec4 o_uv_derivatives;
 void main() {
   o_position_object = vec4(v_eye, u_object + 1.0);
   o_normal_triangle = vec4(v_normal, float(gl_PrimitiveID));
   o_weights = vec4(v_weights, 0.0);
   o_uv = vec4(v_uv, gl_FrontFacing ? 1.0 : 0.0, 0.0);
+  o_uv_derivatives = vec4(dFdx(v_uv), dFdy(v_uv));
 }
 )";
 
@@ -153,6 +155,9 @@ GBufferSample GBuffer::sample(int x, int y) const {
   s.weights = {w[0], w[1], w[2]};
   s.uv = {t[0], t[1]};
   s.front_facing = t[2] > 0.5f;
+  const float* d = uv_derivatives.at(x, y);
+  s.duv_dx = {d[0], d[1]};
+  s.duv_dy = {d[2], d[3]};
   return s;
 }
 
@@ -160,7 +165,7 @@ GBuffer rasterizeGBuffer(const GlApi& gl, const Scene& scene, const std::functio
   GBuffer g;
   g.width = scene.width;
   g.height = scene.height;
-  Framebuffer fb(gl, scene.width, scene.height, GL_RGBA32F, 4);
+  Framebuffer fb(gl, scene.width, scene.height, GL_RGBA32F, 5);
   gl.glClearColor(0, 0, 0, 0);
   gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   gl.glEnable(GL_DEPTH_TEST);
@@ -208,6 +213,7 @@ GBuffer rasterizeGBuffer(const GlApi& gl, const Scene& scene, const std::functio
   g.normal_triangle = fb.read(1);
   g.weights = fb.read(2);
   g.uv = fb.read(3);
+  g.uv_derivatives = fb.read(4);
   return g;
 }
 

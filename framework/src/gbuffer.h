@@ -37,13 +37,14 @@ struct GBufferSample {
   Vec3 eye_normal{0};  // interpolated, not normalized
   Vec3 weights{0};     // perspective-correct barycentric weights
   Vec2 uv{0};
+  Vec2 duv_dx{0}, duv_dy{0};  // screen-space derivatives of uv (per 2x2 quad, as GL's sampler sees them)
   bool front_facing = true;
 };
 
 struct GBuffer {
   int width = 0, height = 0;
   std::vector<std::vector<GTriangle>> triangles;  // per object
-  Image position_object, normal_triangle, weights, uv;
+  Image position_object, normal_triangle, weights, uv, uv_derivatives;
 
   GBufferSample sample(int x, int y) const;  // row 0 at the top
 };

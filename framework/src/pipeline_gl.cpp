@@ -2,6 +2,7 @@
 #include "framebuffer.h"
 #include "lighting_setup.h"
 #include "pipelines.h"
+#include "texture_setup.h"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -19,9 +20,20 @@ void drawObject(const Ex01Table& ex, const Object& object) {
     case GlDraw::ColoredMesh3ub: ex.drawColoredMesh3ub(object.mesh); break;
   }
 }
+// A textured object: the student's GL track creates the texture (levels built
+// by the student's math track), sets the environment and draws with glTexCoord.
+void drawTextured(const GlApi& gl, const Object& object, const Ex03Table& ex) {
+  const PreparedTexture texture = prepareTexture(*object.texture, ex);
+  ex.createTexture(texture.levels8, texture.sampler);
+  ex.setTextureEnvironment(texture.env);
+  ex.drawTexturedMesh(object.mesh);
+  gl.glDisable(GL_TEXTURE_2D);
+}
+
 // Lit scenes: the student's GL track sets the lighting state (lights with the
 // view on the modelview stack, so GL moves them into eye space) and draws.
-void drawLit(const GlApi& gl, const Scene& scene, const Ex02Table& ex, const Mat4& view) {
+void drawLit(const GlApi& gl, const Scene& scene, const Implementation& impl, const Mat4& view) {
+  const Ex02Table& ex = impl.ex02();
   ex.enableLighting(static_cast<int>(scene.lights.size()));
   ex.setLightModel(scene.light_model);
   gl.glMatrixMode(GL_MODELVIEW);
@@ -31,8 +43,36 @@ void drawLit(const GlApi& gl, const Scene& scene, const Ex02Table& ex, const Mat
     gl.glMatrixMode(GL_MODELVIEW);
     gl.glLoadMatrixf(glm::value_ptr(view * object.transform.matrix()));
     ex.setMaterial(object.material);
-    ex.drawLitMesh(object.mesh);
+    if (object.texture)
+      drawTextured(gl, object, impl.ex03());
+    else
+      ex.drawLitMesh(object.mesh);
   }
+}
+
+// The cube-map background: the student's cube map on a screen-filling quad at
+// the far plane, each corner carrying its view ray as (s, t, r); GL interpolates
+// them linearly, which is exact for rays through a plane.
+void drawBackground(const GlApi& gl, const Scene& scene, const Ex03Table& ex) {
+  ex.createCubeMap(*scene.background_cube_map);
+  gl.glEnable(GL_TEXTURE_CUBE_MAP);
+  gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  gl.glMatrixMode(GL_PROJECTION);
+  gl.glLoadIdentity();
+  gl.glMatrixMode(GL_MODELVIEW);
+  gl.glLoadIdentity();
+  gl.glBegin(GL_QUADS);
+  for (const auto& [x, y] : {std::pair{-1.f, -1.f}, {1.f, -1.f}, {1.f, 1.f}, {-1.f, 1.f}}) {
+    const Vec3 d = backgroundDirection(scene.camera, x, y);
+    gl.glTexCoord3f(d.x, d.y, d.z);
+    const Vec3 corner(x, y, 1.0f);  // the far plane: every object drawn later is nearer
+    gl.glVertex3fv(&corner[0]);
+  }
+  gl.glEnd();
+  gl.glDisable(GL_TEXTURE_CUBE_MAP);
+  gl.glMatrixMode(GL_PROJECTION);
+  gl.glLoadMatrixf(glm::value_ptr(scene.camera.projectionMatrix()));
+  gl.glMatrixMode(GL_MODELVIEW);
 }
 
 }  // namespace
@@ -44,14 +84,18 @@ Image renderGlPipeline(const GlApi& gl, const Scene& scene, const Implementation
   // Smooth is GL's default; only a flat scene needs the student's glShadeModel.
   if (scene.shade_model == ex01::ShadeModel::Flat) impl.ex01().setShadeModel(ex01::ShadeModel::Flat);
   const Mat4 view = scene.camera.viewMatrix();
+  if (scene.background_cube_map) drawBackground(gl, scene, impl.ex03());
   if (scene.lighting) {
-    drawLit(gl, withStudentNormals(scene, impl.ex02()), impl.ex02(), view);
+    drawLit(gl, withStudentNormals(scene, impl.ex02()), impl, view);
   } else {
     for (const Object& object : scene.objects) {
       gl.glMatrixMode(GL_MODELVIEW);
       gl.glLoadMatrixf(glm::value_ptr(view * object.transform.matrix()));
       gl.glColor4f(object.color.r, object.color.g, object.color.b, object.color.a);
-      drawObject(impl.ex01(), object);
+      if (object.texture)
+        drawTextured(gl, object, impl.ex03());
+      else
+        drawObject(impl.ex01(), object);
     }
   }
   gl.glFinish();

@@ -1,10 +1,13 @@
 // Framework internals: students need not read this.
 #include "gbuffer.h"
 #include "lighting_setup.h"
+#include "texture_setup.h"
 #include "pipelines.h"
 #include "shadelab/student_error.h"
+#include "shadelab/texture_images.h"
 
 #include <algorithm>
+#include <optional>
 #include <exception>
 #include <thread>
 
@@ -51,6 +54,53 @@ void forEachRowInParallel(int height, const ShadeRow& shade_row) {
 
 }  // namespace
 
+namespace {
+
+// What the G-buffer sample of one object's pixel becomes: lit by shade() or
+// colored as exercise 01 says, then textured by the student's sampler.
+struct PixelShader {
+  const Scene& scene;
+  const Implementation& impl;
+  const GBuffer& g;
+  const std::vector<Light>& lights;
+  const std::vector<std::optional<PreparedTexture>>& textures;
+  const std::vector<Mat4>& eye_to_object;
+
+  Color4 operator()(const GBufferSample& s) const {
+    const Object& object = scene.objects[s.object];
+    const auto& texture = textures[s.object];
+    Color4 base;
+    if (scene.lighting)
+      base = impl.ex02().shade({s.eye_position, s.eye_normal, s.front_facing}, object.material, lights,
+                               scene.light_model, scene.specular_model);
+    else if (texture)
+      base = object.color;  // glColor, as the gl pipeline sets it
+    else
+      return unlitColor(impl.ex01(), scene, object, g.triangles[s.object][s.triangle], s.weights);
+    if (!texture) return base;
+    const Ex03Table& ex = impl.ex03();
+    Vec2 st = s.uv;
+    if (object.sphere_mapping)
+      st = ex.sphereMapping(glm::normalize(Vec3(eye_to_object[s.object] * Vec4(s.eye_position, 1))));
+    const Texture& level0 = texture->levels.front();
+    const float lambda = ex.levelOfDetail(s.duv_dx, s.duv_dy, level0.width, level0.height);
+    const Color4 texel = ex.sampleTexture(texture->levels, texture->sampler, st, lambda);
+    return ex.textureEnvironment(texture->env, glm::clamp(base, Color4(0), Color4(1)), texel);
+  }
+
+  // A background pixel: the cube map seen along the pixel's view ray, or the clear color.
+  Color4 background(int x, int y, const std::array<Texture, 6>* faces) const {
+    if (faces == nullptr) return scene.background;
+    const float x_ndc = 2.0f * (x + 0.5f) / scene.width - 1.0f, y_ndc = 1.0f - 2.0f * (y + 0.5f) / scene.height;
+    Vec2 st;
+    const CubeFace face = impl.ex03().cubeMapFace(backgroundDirection(scene.camera, x_ndc, y_ndc), st);
+    return impl.ex03().sampleBilinear((*faces)[static_cast<int>(face)], st, WrapMode::ClampToEdge,
+                                      WrapMode::ClampToEdge, Color4(0));
+  }
+};
+
+}  // namespace
+
 Image renderPhongPipeline(const GlApi& gl, const Scene& original, const Implementation& impl) {
   const Scene scene = original.lighting ? withStudentNormals(original, impl.ex02()) : original;
   const Mat4 view = scene.camera.viewMatrix();
@@ -59,16 +109,23 @@ Image renderPhongPipeline(const GlApi& gl, const Scene& original, const Implemen
     return scene.lighting ? impl.ex02().normalMatrix(modelview) : glm::transpose(glm::inverse(Mat3(modelview)));
   });
   const std::vector<Light> lights = eyeSpaceLights(scene);
+  std::vector<std::optional<PreparedTexture>> textures;
+  std::vector<Mat4> eye_to_object;
+  for (const Object& o : scene.objects) {
+    textures.push_back(o.texture ? std::optional(prepareTexture(*o.texture, impl.ex03())) : std::nullopt);
+    eye_to_object.push_back(glm::inverse(view * o.transform.matrix()));
+  }
+  std::optional<std::array<Texture, 6>> faces;
+  if (scene.background_cube_map) {
+    faces.emplace();
+    for (int f = 0; f < 6; ++f) (*faces)[f] = textures::toFloat((*scene.background_cube_map)[f]);
+  }
+  const PixelShader shader{scene, impl, g, lights, textures, eye_to_object};
   Image image(scene.width, scene.height, scene.background);
   forEachRowInParallel(scene.height, [&](int y) {
     for (int x = 0; x < scene.width; ++x) {
       const GBufferSample s = g.sample(x, y);
-      if (s.object < 0) continue;
-      const Object& object = scene.objects[s.object];
-      image.set(x, y, scene.lighting
-                          ? impl.ex02().shade({s.eye_position, s.eye_normal, s.front_facing}, object.material, lights,
-                                              scene.light_model, scene.specular_model)
-                          : unlitColor(impl.ex01(), scene, object, g.triangles[s.object][s.triangle], s.weights));
+      image.set(x, y, s.object < 0 ? shader.background(x, y, faces ? &*faces : nullptr) : shader(s));
     }
   });
   return image;

@@ -69,6 +69,7 @@
 #include "json_locator.h"
 #include "shadelab/meshes.h"
 #include "shadelab/scene.h"
+#include "shadelab/texture_images.h"
 
 namespace shadelab {
 namespace {
@@ -398,6 +399,9 @@ class Loader {
   Material parseMaterial(const Node& node) const;
   void parseVertexColors(const Node& node, Object& object) const;
   Light parseLight(const Node& node, std::size_t index) const;
+  TextureSpec parseTexture(const Node& node) const;
+  Texture8 parseTextureImage(const Node& node, std::string& description) const;
+  void parseTexcoords(const Node& node, Object& object) const;
   LightModel parseLightModel(const Node& node) const;
   Grading parseGrading(const Node& node) const;
 
@@ -422,7 +426,7 @@ Scene Loader::load() const {
                          "; JSON keeps only the last one, so remove or rename one of them");
   }
   checkKeys(root, {"title", "description", "size", "pipeline", "shade_model", "specular_model", "background",
-                   "camera", "objects", "lighting", "lights", "light_model", "grading"});
+                   "background_cube_map", "camera", "objects", "lighting", "lights", "light_model", "grading"});
 
   Scene scene;
   scene.file = file_;
@@ -458,6 +462,32 @@ Scene Loader::load() const {
   if (auto n = member(root, "objects")) {
     expectArray(*n, "objects, e.g. [{\"mesh\": {\"kind\": \"cube\"}}]");
     for (std::size_t i = 0; i < n->value->size(); ++i) scene.objects.push_back(parseObject(element(*n, i)));
+  }
+
+  if (auto n = member(root, "background_cube_map")) {
+    if (!n->value->is_array() || n->value->size() != 6)
+      fail(*n, "background_cube_map must list 6 square images in GL's face order +X, -X, +Y, -Y, +Z, -Z");
+    if (scene.camera.projection != Camera::Projection::Perspective)
+      fail(*n, "a cube-map background needs a perspective camera: it is looked up by the viewing direction");
+    std::array<Texture8, 6> faces;
+    for (std::size_t f = 0; f < 6; ++f) {
+      std::string unused;
+      faces[f] = parseTextureImage(element(*n, f), unused);
+      if (faces[f].width != faces[f].height || faces[f].width != faces[0].width)
+        fail(element(*n, f), "cube-map faces must be square and all the same size; this one is " +
+                                 std::to_string(faces[f].width) + "x" + std::to_string(faces[f].height));
+    }
+    scene.background_cube_map = std::move(faces);
+  }
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const Object& o = scene.objects[i];
+    const Node object = element(*member(root, "objects"), i);
+    if (o.texture && scene.pipeline == Pipeline::Gouraud)
+      fail(*member(object, "texture"), "textures are sampled by GL (\"gl\") or by your sampler per pixel "
+                                       "(\"phong\"); the gouraud pipeline has no texturing");
+    if (o.sphere_mapping && scene.pipeline != Pipeline::Phong)
+      fail(*member(object, "texcoords"), "\"texcoords\": \"sphere\" maps every pixel with your sphereMapping, "
+                                         "so it needs \"pipeline\": \"phong\"");
   }
 
   const auto lights = member(root, "lights");
@@ -570,8 +600,10 @@ Camera Loader::parseCamera(const Node& node, float aspect) const {
 
 Object Loader::parseObject(const Node& node) const {
   expectObject(node, "{\"mesh\": {\"kind\": \"cube\"}, \"color\": [1, 0, 0]}");
-  checkKeys(node, {"mesh", "transform", "material", "color", "colors", "colors_ub", "draw", "normals"});
+  checkKeys(node, {"mesh", "transform", "material", "color", "colors", "colors_ub", "draw", "normals", "texture",
+                   "texcoords"});
   Object object;
+  if (auto n = member(node, "texture")) object.texture = parseTexture(*n);
   if (auto n = member(node, "normals")) {
     object.normals = choice<NormalSource>(
         *n, {{"mesh", NormalSource::Mesh}, {"face", NormalSource::Face}, {"smooth", NormalSource::Smooth}});
@@ -600,7 +632,126 @@ Object Loader::parseObject(const Node& node) const {
   if (auto n = member(node, "transform")) object.transform = parseTransform(*n);
   if (auto n = member(node, "material")) object.material = parseMaterial(*n);
   parseVertexColors(node, object);
+  if (auto n = member(node, "texcoords")) parseTexcoords(*n, object);
+  if (object.texture && object.mesh.texcoords.empty() && !object.sphere_mapping)
+    fail(*member(node, "texture"), name(node) + " has a texture but its mesh (" + object.mesh_description +
+                                       ") has no texture coordinates");
   return object;
+}
+
+// "texcoords": "sphere" (per pixel, the student's sphereMapping) or
+// {"scale": [sx, st], "offset": [os, ot]}: st' = st * scale + offset, e.g. to
+// run coordinates from -1 to 2 and show the wrap modes.
+void Loader::parseTexcoords(const Node& node, Object& object) const {
+  if (node->is_string()) {
+    if (string(node) != "sphere")
+      fail(node, "texcoords must be \"sphere\" or {\"scale\": [sx, st], \"offset\": [os, ot]}");
+    object.sphere_mapping = true;
+    return;
+  }
+  expectObject(node, "{\"scale\": [3, 3], \"offset\": [-1, -1]}");
+  checkKeys(node, {"scale", "offset"});
+  Vec2 scale(1), offset(0);
+  if (auto n = member(node, "scale")) { const auto v = floats(*n, {2}, "[sx, st]"); scale = {v[0], v[1]}; }
+  if (auto n = member(node, "offset")) { const auto v = floats(*n, {2}, "[os, ot]"); offset = {v[0], v[1]}; }
+  for (Vec2& st : object.mesh.texcoords) st = st * scale + offset;
+}
+
+// The texture and GL's sampler state; every key optional except "image".
+TextureSpec Loader::parseTexture(const Node& node) const {
+  expectObject(node, "{\"image\": {\"generator\": \"checkerboard\"}, \"mag\": \"nearest\"}");
+  checkKeys(node, {"image", "rescale_to_power_of_two", "mipmaps", "mag", "min", "wrap", "border", "env"});
+  TextureSpec t;
+  const auto image = member(node, "image");
+  if (!image) fail(node, name(node) + " needs an \"image\": {\"file\": ...} or {\"generator\": ...}");
+  t.image = parseTextureImage(*image, t.description);
+  if (auto n = member(node, "rescale_to_power_of_two")) t.rescale_to_power_of_two = boolean(*n);
+  if (auto n = member(node, "mipmaps")) t.mipmaps = boolean(*n);
+  if (auto n = member(node, "mag"))
+    t.sampler.mag = choice<Filter>(*n, {{"nearest", Filter::Nearest}, {"linear", Filter::Linear}});
+  if (auto n = member(node, "min")) {
+    using P = std::pair<Filter, MipFilter>;
+    const P p = choice<P>(*n, {{"nearest", {Filter::Nearest, MipFilter::None}},
+                               {"linear", {Filter::Linear, MipFilter::None}},
+                               {"nearest_mipmap_nearest", {Filter::Nearest, MipFilter::Nearest}},
+                               {"linear_mipmap_nearest", {Filter::Linear, MipFilter::Nearest}},
+                               {"nearest_mipmap_linear", {Filter::Nearest, MipFilter::Linear}},
+                               {"linear_mipmap_linear", {Filter::Linear, MipFilter::Linear}}});
+    t.sampler.min = p.first;
+    t.sampler.mip = p.second;
+  }
+  if (auto n = member(node, "wrap")) {
+    auto mode = [&](const Node& m) {
+      return choice<WrapMode>(m, {{"repeat", WrapMode::Repeat}, {"clamp_to_edge", WrapMode::ClampToEdge},
+                                  {"mirrored_repeat", WrapMode::MirroredRepeat},
+                                  {"clamp_to_border", WrapMode::ClampToBorder}});
+    };
+    if ((*n)->is_array()) {
+      if ((*n)->size() != 2) fail(*n, "wrap must be one mode or [mode_s, mode_t]");
+      t.sampler.wrap_s = mode(element(*n, 0));
+      t.sampler.wrap_t = mode(element(*n, 1));
+    } else {
+      t.sampler.wrap_s = t.sampler.wrap_t = mode(*n);
+    }
+  }
+  if (auto n = member(node, "border")) t.sampler.border = color(*n);
+  if (auto n = member(node, "env"))
+    t.env = choice<EnvMode>(*n, {{"modulate", EnvMode::Modulate}, {"replace", EnvMode::Replace},
+                                 {"decal", EnvMode::Decal}});
+  return t;
+}
+
+// {"file": "path"} (relative to the scene's folder, or absolute) or
+// {"generator": "checkerboard" | "uv_grid" | "gradient", "size": [w, h], ...}.
+Texture8 Loader::parseTextureImage(const Node& node, std::string& description) const {
+  expectObject(node, "{\"generator\": \"checkerboard\", \"size\": [64, 64], \"squares\": 8}");
+  checkKeys(node, {"file", "generator", "size", "squares", "cells", "colors"});
+  if (auto f = member(node, "file")) {
+    const std::string given = string(*f);
+    const fs::path path = fs::path(given).is_absolute() ? fs::path(given) : file_.parent_path() / given;
+    std::error_code error;
+    if (given.empty() || !fs::is_regular_file(path, error))
+      fail(*f, "cannot find the texture image " + inQuotes(given) + " (looked for " + inQuotes(path.string()) +
+                   "); a relative path starts at the scene file's folder");
+    description = path.filename().string();
+    try {
+      return textures::load(path);
+    } catch (const std::exception& e) {
+      fail(*f, std::string("cannot read the texture image: ") + e.what());
+    }
+  }
+  const auto g = member(node, "generator");
+  if (!g) fail(node, "a texture image needs \"file\" or \"generator\"");
+  enum class Gen { Checkerboard, UvGrid, Gradient };
+  const Gen gen = choice<Gen>(*g, {{"checkerboard", Gen::Checkerboard}, {"uv_grid", Gen::UvGrid},
+                                   {"gradient", Gen::Gradient}});
+  int w = 64, h = 64;
+  if (auto n = member(node, "size")) {
+    if (!(*n)->is_array() || (*n)->size() != 2) fail(*n, "size must be [width, height] in texels");
+    w = integer(element(*n, 0), 1, 4096);
+    h = integer(element(*n, 1), 1, 4096);
+  }
+  Color4 a(1), b(0, 0, 0, 1);
+  if (auto n = member(node, "colors")) {
+    if (!(*n)->is_array() || (*n)->size() != 2) fail(*n, "colors must be two colors [[r, g, b], [r, g, b]]");
+    a = color(element(*n, 0));
+    b = color(element(*n, 1));
+  }
+  const std::string size = std::to_string(w) + "x" + std::to_string(h);
+  switch (gen) {
+    case Gen::Checkerboard: {
+      const int squares = member(node, "squares") ? integer(*member(node, "squares"), 1, 4096) : 8;
+      description = "checkerboard " + size;
+      return textures::checkerboard(w, h, squares, a, b);
+    }
+    case Gen::UvGrid: {
+      const int cells = member(node, "cells") ? integer(*member(node, "cells"), 1, 4096) : 8;
+      description = "uv grid " + size;
+      return textures::uvGrid(w, h, cells);
+    }
+    case Gen::Gradient: description = "gradient " + size; return textures::gradient(w, h, a, b);
+  }
+  return {};
 }
 
 std::string Loader::parseMesh(const Node& node, Object& object) const {

@@ -19,7 +19,7 @@ namespace shadelab {
   X(glGetError) X(glGetString) X(glGetIntegerv) X(glFinish) X(glViewport) X(glClearColor) \
   X(glClear) X(glEnable) X(glDisable) X(glDepthFunc) X(glCullFace) X(glMatrixMode) X(glLoadIdentity)    \
   X(glLoadMatrixf) X(glShadeModel) X(glColor4f) X(glColor4fv) X(glNormal3fv)             \
-  X(glTexCoord2fv) X(glVertex3fv) X(glBegin) X(glEnd) X(glPixelStorei) X(glReadPixels)    \
+  X(glTexCoord2fv) X(glTexCoord3f) X(glTexEnvi) X(glVertex3fv) X(glVertex2f) X(glBegin) X(glEnd) X(glPixelStorei) X(glReadPixels)    \
   X(glReadBuffer) X(glDrawBuffers) X(glPushAttrib) X(glPopAttrib)                         \
   X(glGenFramebuffers) X(glBindFramebuffer) X(glDeleteFramebuffers)                       \
   X(glGenRenderbuffers) X(glBindRenderbuffer) X(glDeleteRenderbuffers)                    \

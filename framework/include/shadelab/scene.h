@@ -5,9 +5,11 @@
 
 #include "shadelab/api/ex01_color.h"
 #include "shadelab/api/ex02_lighting.h"
+#include "shadelab/api/ex03_texture.h"
 #include "shadelab/api/lighting_types.h"
 #include "shadelab/api/mesh.h"
 
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -64,6 +66,17 @@ enum class NormalSource {
   Smooth,  // the student's smoothNormals (EX2.9)
 };
 
+// An object's texture as the scene file describes it; the pipelines build the
+// texture GL receives from it with the student's functions (rescaling, mipmaps).
+struct TextureSpec {
+  std::string description;  // "checkerboard 64x64", a file name, ...
+  Texture8 image;           // row 0 = t = 0
+  bool rescale_to_power_of_two = false;  // EX3.7 + EX3.8 before upload
+  bool mipmaps = false;                  // levels by EX3.4 down to 1x1
+  SamplerState sampler;
+  EnvMode env = EnvMode::Modulate;
+};
+
 struct Object {
   std::string mesh_description;  // e.g. "sphere 16x32" or "teapot.obj", for reports
   Mesh mesh;                     // generated or loaded by loadScene
@@ -72,6 +85,8 @@ struct Object {
   Color4 color{1, 1, 1, 1};  // the object's single color (glColor), when it has no per-vertex colors
   GlDraw draw = GlDraw::ColoredMesh3f;  // unlit gl scenes; lit ones use ex02::drawLitMesh
   NormalSource normals = NormalSource::Mesh;
+  std::optional<TextureSpec> texture;
+  bool sphere_mapping = false;  // phong pipeline: (s,t) per pixel from the student's sphereMapping (EX3.9)
 };
 
 struct Tolerance {
@@ -96,6 +111,7 @@ struct Scene {
   ex01::ShadeModel shade_model = ex01::ShadeModel::Smooth;
   ex02::SpecularModel specular_model = ex02::SpecularModel::Blinn;
   Color4 background{0, 0, 0, 1};
+  std::optional<std::array<Texture8, 6>> background_cube_map;  // faces in CubeFace order
   Camera camera;
   std::vector<Object> objects;
   bool lighting = false;
