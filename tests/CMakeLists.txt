@@ -60,6 +60,16 @@ if(TARGET shadelab_solutions)
   add_dependencies(ex02_unit_tests shadelab_solutions)
 endif()
 
+shadelab_add_test(ex03_unit_tests
+  exercises/ex03_texture_test.cpp
+  LABELS unit
+  LIBS shadelab::framework)
+target_compile_definitions(ex03_unit_tests PRIVATE SHADELAB_UNIT_IMPL="${SHADELAB_UNIT_IMPL}")
+add_dependencies(ex03_unit_tests shadelab_exercises)
+if(TARGET shadelab_solutions)
+  add_dependencies(ex03_unit_tests shadelab_solutions)
+endif()
+
 # A hostile implementation for the end-to-end tests (segfault, hang, abort, exit).
 # Only exercise 01 misbehaves; exercises 02 and 03 are the untouched stubs.
 shadelab_add_implementation(hostile_color modules/hostile_color.cpp
@@ -85,6 +95,7 @@ endif()
 shadelab_add_test(oracle_tests
   oracle/ex01_oracle_test.cpp
   oracle/ex02_oracle_test.cpp
+  oracle/ex03_oracle_test.cpp
   LABELS oracle
   LIBS shadelab::framework)
 add_dependencies(oracle_tests shadelab_exercises)

@@ -636,4 +636,55 @@ TEST_F(SceneLoader, GouraudNeedsLights) {
   expectError("{\n  \"pipeline\": \"gouraud\"\n}", 2, 15, {"gouraud", "\"lights\"", "\"phong\""});
 }
 
+TEST_F(SceneLoader, TexturesTakeGlDefaultsAndTheGivenImage) {
+  const Scene s = load(R"({"objects": [{"mesh": {"kind": "quad"},
+      "texture": {"image": {"generator": "checkerboard", "size": [8, 4], "squares": 2}}}]})");
+  ASSERT_TRUE(s.objects[0].texture.has_value());
+  const TextureSpec& t = *s.objects[0].texture;
+  EXPECT_EQ(t.image.width, 8);
+  EXPECT_EQ(t.image.height, 4);
+  EXPECT_EQ(t.image.rgba.size(), 8u * 4 * 4);
+  EXPECT_EQ(t.sampler.mag, Filter::Linear) << "GL's default MAG_FILTER";
+  EXPECT_EQ(t.sampler.min, Filter::Nearest) << "GL's default MIN_FILTER is NEAREST_MIPMAP_LINEAR";
+  EXPECT_EQ(t.sampler.mip, MipFilter::Linear);
+  EXPECT_EQ(t.sampler.wrap_s, WrapMode::Repeat);
+  EXPECT_EQ(t.env, EnvMode::Modulate);
+  EXPECT_EQ(t.image.rgba[0], 255) << "the checkerboard starts with its first color (white)";
+  EXPECT_EQ(t.image.rgba[4 * 4], 0) << "texel (4, 0) is in the second square";
+}
+
+TEST_F(SceneLoader, TextureOptionsAndTexcoordTransform) {
+  const Scene s = load(R"({"objects": [{"mesh": {"kind": "quad"}, "texcoords": {"scale": [3, 3], "offset": [-1, -1]},
+      "texture": {"image": {"generator": "uv_grid"}, "mag": "nearest", "min": "linear_mipmap_nearest",
+                  "wrap": ["mirrored_repeat", "clamp_to_border"], "border": [1, 0, 0, 1], "env": "decal",
+                  "mipmaps": true, "rescale_to_power_of_two": true}}]})");
+  const TextureSpec& t = *s.objects[0].texture;
+  EXPECT_EQ(t.sampler.min, Filter::Linear);
+  EXPECT_EQ(t.sampler.mip, MipFilter::Nearest);
+  EXPECT_EQ(t.sampler.wrap_s, WrapMode::MirroredRepeat);
+  EXPECT_EQ(t.sampler.wrap_t, WrapMode::ClampToBorder);
+  EXPECT_EQ(t.sampler.border, Color4(1, 0, 0, 1));
+  EXPECT_EQ(t.env, EnvMode::Decal);
+  EXPECT_TRUE(t.mipmaps && t.rescale_to_power_of_two);
+  EXPECT_EQ(s.objects[0].mesh.texcoords[0], Vec2(-1, -1)) << "(0,0) * 3 - 1";
+  EXPECT_EQ(s.objects[0].mesh.texcoords[2], Vec2(2, 2)) << "(1,1) * 3 - 1";
+}
+
+TEST_F(SceneLoader, TextureErrorsAreLocated) {
+  expectError("{\"objects\": [{\"mesh\": {\"kind\": \"quad\"},\n  \"texture\": {\"image\": {\"file\": \"missing.png\"}}}]}", 2, 33,
+              {"missing.png", "relative path starts at the scene file's folder"});
+  expectError("{\"objects\": [{\"mesh\": {\"kind\": \"quad\"},\n  \"texture\": {\"image\": {\"generator\": \"plaid\"}}}]}", 2,
+              38, {"plaid", "checkerboard"});
+  expectError("{\"pipeline\": \"gouraud\", \"lights\": [{}],\n \"objects\": [{\"mesh\": {\"kind\": \"quad\"},\n  \"texture\": "
+              "{\"image\": {\"generator\": \"uv_grid\"}}}]}",
+              3, 14, {"gouraud pipeline has no texturing"});
+  expectError("{\"background_cube_map\": []}", 1, 25, {"6 square images"});
+}
+
+TEST_F(SceneLoader, CorruptTextureFileNamesTheFile) {
+  std::ofstream(scenes_ / "bad.png") << "this is not a PNG";
+  expectError("{\"objects\": [{\"mesh\": {\"kind\": \"quad\"},\n  \"texture\": {\"image\": {\"file\": \"bad.png\"}}}]}", 2, 33,
+              {"cannot read the texture image", "bad.png"});
+}
+
 }  // namespace shadelab
