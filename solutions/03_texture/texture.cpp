@@ -13,11 +13,16 @@ namespace shadelab::ex03 {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 
-// floor() of a coordinate as a 64-bit index; NaN/Inf count as 0, and the
-// value is clamped far from int64 overflow (wrapping makes the rest exact).
-long long floorIndex(double u) {
+// floor(u) as a 64-bit texel index; NaN/Inf count as 0. Beyond 2^62 only the
+// index modulo 2 * size (repeat, mirror) and its sign (clamps) matter, so the
+// result keeps both: sign * K + fmod(floor(u), 2 size), K a multiple of 2 size.
+long long floorIndex(double u, int size) {
   if (!std::isfinite(u)) return 0;
-  return static_cast<long long>(std::floor(std::clamp(u, -1e15, 1e15)));
+  const double f = std::floor(u);
+  if (std::fabs(f) < 0x1p62) return static_cast<long long>(f);
+  const long long period = 2LL * size;
+  const long long k = ((1LL << 62) / period) * period;
+  return (f > 0 ? k : -k) + static_cast<long long>(std::fmod(f, static_cast<double>(period)));
 }
 
 double finiteOrZero(float v) { return std::isfinite(v) ? v : 0.0; }
@@ -77,13 +82,13 @@ int wrapIndex(long long i, int size, WrapMode mode) {
 }
 
 Color4 sampleNearest(const Texture& t, const Vec2& st, WrapMode ws, WrapMode wt, const Color4& border) {
-  return fetch(t, floorIndex(finiteOrZero(st.x) * t.width), floorIndex(finiteOrZero(st.y) * t.height), ws, wt,
-               border);
+  return fetch(t, floorIndex(finiteOrZero(st.x) * t.width, t.width),
+               floorIndex(finiteOrZero(st.y) * t.height, t.height), ws, wt, border);
 }
 
 Color4 sampleBilinear(const Texture& t, const Vec2& st, WrapMode ws, WrapMode wt, const Color4& border) {
   const double u = finiteOrZero(st.x) * t.width - 0.5, v = finiteOrZero(st.y) * t.height - 0.5;
-  const long long i0 = floorIndex(u), j0 = floorIndex(v);
+  const long long i0 = floorIndex(u, t.width), j0 = floorIndex(v, t.height);
   const float a = static_cast<float>(u - std::floor(u)), b = static_cast<float>(v - std::floor(v));
   const Color4 t00 = fetch(t, i0, j0, ws, wt, border), t10 = fetch(t, i0 + 1, j0, ws, wt, border);
   const Color4 t01 = fetch(t, i0, j0 + 1, ws, wt, border), t11 = fetch(t, i0 + 1, j0 + 1, ws, wt, border);
@@ -135,9 +140,9 @@ Color4 sampleTexture(const std::vector<Texture>& levels, const SamplerState& s, 
 }
 
 int nearestPowerOfTwo(int n) {
-  int power = 1;
+  long long power = 1;  // 64-bit: 2 * power and 3 * power must not overflow for n near 2^31
   while (power * 2 <= n) power *= 2;
-  return 2 * n >= 3 * power ? power * 2 : power;
+  return static_cast<int>(2LL * n >= 3 * power ? power * 2 : power);
 }
 
 Texture8 scaleImage(const Texture8& in, int out_w, int out_h) {
@@ -199,11 +204,12 @@ Texture8 scaleImage(const Texture8& in, int out_w, int out_h) {
 }
 
 Vec2 sphereMapping(const Vec3& p) {
-  double s = std::atan2(double(p.y), double(p.x)) / (2 * kPi);
-  if (s < 0) s += 1;
-  if (s >= 1) s = 0;
+  double turn = std::atan2(double(p.y), double(p.x)) / (2 * kPi);
+  if (turn < 0) turn += 1;
+  float s = static_cast<float>(turn);
+  if (s >= 1.0f) s = 0.0f;  // after rounding to float: 1 - 1e-9 becomes 1.0f
   const double z = std::clamp(double(p.z), -1.0, 1.0);
-  return {static_cast<float>(s), static_cast<float>(0.5 + std::asin(z) / kPi)};
+  return {s, static_cast<float>(0.5 + std::asin(z) / kPi)};
 }
 
 Color4 textureEnvironment(EnvMode mode, const Color4& f, const Color4& c) {
