@@ -11,6 +11,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(SHADELAB_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(SHADELAB_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" ON)
 
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
@@ -25,6 +26,10 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/solutions/CMakeLists.txt")
   add_subdirectory(solutions)
 endif()
 add_subdirectory(grader)
+
+if(SHADELAB_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
 
 if(SHADELAB_BUILD_TESTS)
   enable_testing()

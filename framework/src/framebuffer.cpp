@@ -78,24 +78,25 @@ Framebuffer::~Framebuffer() {
   gl_.glDeleteFramebuffers(1, &fbo_);
 }
 
+void Framebuffer::readFloats(int index, float* out) const {
+  gl_.glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  gl_.glReadBuffer(GL_COLOR_ATTACHMENT0 + index);
+  gl_.glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl_.glReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, out);
+  checkGl(gl_, "reading the G-buffer back");
+}
+
 Image Framebuffer::read(int index) const {
+  if (format_ != GL_RGBA8) throw GlError("Framebuffer::read is for 8-bit targets; use readFloats");
   gl_.glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
   gl_.glReadBuffer(GL_COLOR_ATTACHMENT0 + index);
   gl_.glPixelStorei(GL_PACK_ALIGNMENT, 1);
   Image image(width_, height_);
   const std::size_t row = static_cast<std::size_t>(width_) * 4;
-  if (format_ == GL_RGBA8) {
-    std::vector<unsigned char> bytes(row * height_);
-    gl_.glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, bytes.data());
-    for (int y = 0; y < height_; ++y)  // GL's row 0 is the bottom
-      for (std::size_t i = 0; i < row; ++i)
-        image.pixels[y * row + i] = bytes[(height_ - 1 - y) * row + i] / 255.0f;
-  } else {
-    std::vector<float> floats(row * height_);
-    gl_.glReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, floats.data());
-    for (int y = 0; y < height_; ++y)
-      std::copy_n(&floats[(height_ - 1 - y) * row], row, &image.pixels[y * row]);
-  }
+  std::vector<unsigned char> bytes(row * height_);
+  gl_.glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, bytes.data());
+  for (int y = 0; y < height_; ++y)  // GL's row 0 is the bottom
+    for (std::size_t i = 0; i < row; ++i) image.pixels[y * row + i] = bytes[(height_ - 1 - y) * row + i] / 255.0f;
   checkGl(gl_, "reading the framebuffer back");
   return image;
 }

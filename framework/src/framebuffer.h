@@ -17,9 +17,11 @@ class Framebuffer {
   Framebuffer(const Framebuffer&) = delete;
   Framebuffer& operator=(const Framebuffer&) = delete;
 
-  // Reads target `index` as RGBA floats, row 0 at the top. 8-bit targets are
-  // read as bytes, so values are exactly k/255.
+  // Reads 8-bit target `index` as RGBA floats k/255, row 0 at the top.
   Image read(int index) const;
+  // Float targets: RGBA floats straight into `out` (width * height * 4), in
+  // GL's row order (row 0 at the bottom).
+  void readFloats(int index, float* out) const;
 
  private:
   const GlApi& gl_;

@@ -143,29 +143,38 @@ std::vector<GTriangle> triangulate(const Mesh& mesh) {
 
 GBufferSample GBuffer::sample(int x, int y) const {
   GBufferSample s;
-  const float* po = position_object.at(x, y);
+  const std::size_t at = (static_cast<std::size_t>(height - 1 - y) * width + x) * 4;
+  const float* po = &targets[kPositionObject][at];
   if (po[3] < 0.5f) return s;
-  const float* nt = normal_triangle.at(x, y);
-  const float* w = weights.at(x, y);
-  const float* t = uv.at(x, y);
   s.object = static_cast<int>(std::lround(po[3])) - 1;
-  s.triangle = static_cast<int>(std::lround(nt[3]));
   s.eye_position = {po[0], po[1], po[2]};
-  s.eye_normal = {nt[0], nt[1], nt[2]};
-  s.weights = {w[0], w[1], w[2]};
-  s.uv = {t[0], t[1]};
-  s.front_facing = t[2] > 0.5f;
-  const float* d = uv_derivatives.at(x, y);
-  s.duv_dx = {d[0], d[1]};
-  s.duv_dy = {d[2], d[3]};
+  if (const auto& t = targets[kNormalTriangle]) {
+    s.triangle = static_cast<int>(std::lround(t[at + 3]));
+    s.eye_normal = {t[at], t[at + 1], t[at + 2]};
+  }
+  if (const auto& t = targets[kWeights]) s.weights = {t[at], t[at + 1], t[at + 2]};
+  if (const auto& t = targets[kUvFacing]) {
+    s.uv = {t[at], t[at + 1]};
+    s.front_facing = t[at + 2] > 0.5f;
+  }
+  if (const auto& t = targets[kUvDerivatives]) {
+    s.duv_dx = {t[at], t[at + 1]};
+    s.duv_dy = {t[at + 2], t[at + 3]};
+  }
   return s;
+}
+
+std::array<bool, kTargetCount> targetsNeeded(const Scene& scene) {
+  bool textured = false;
+  for (const Object& o : scene.objects) textured = textured || o.texture.has_value();
+  return {true, true, !scene.lighting, scene.lighting || textured, textured};
 }
 
 GBuffer rasterizeGBuffer(const GlApi& gl, const Scene& scene, const std::function<Mat3(std::size_t)>& normal_matrix) {
   GBuffer g;
   g.width = scene.width;
   g.height = scene.height;
-  Framebuffer fb(gl, scene.width, scene.height, GL_RGBA32F, 5);
+  Framebuffer fb(gl, scene.width, scene.height, GL_RGBA32F, kTargetCount);
   gl.glClearColor(0, 0, 0, 0);
   gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   gl.glEnable(GL_DEPTH_TEST);
@@ -209,11 +218,13 @@ GBuffer rasterizeGBuffer(const GlApi& gl, const Scene& scene, const std::functio
   gl.glDeleteVertexArrays(1, &vao);
   gl.glUseProgram(0);
 
-  g.position_object = fb.read(0);
-  g.normal_triangle = fb.read(1);
-  g.weights = fb.read(2);
-  g.uv = fb.read(3);
-  g.uv_derivatives = fb.read(4);
+  const auto needed = targetsNeeded(scene);
+  const std::size_t floats = static_cast<std::size_t>(scene.width) * scene.height * 4;
+  for (int t = 0; t < kTargetCount; ++t) {
+    if (!needed[t]) continue;
+    g.targets[t].reset(new float[floats]);  // not value-initialized: no 4 MB memset per target
+    fb.readFloats(t, g.targets[t].get());
+  }
   return g;
 }
 

@@ -11,6 +11,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <vector>
 
 namespace shadelab::detail {
@@ -41,16 +42,25 @@ struct GBufferSample {
   bool front_facing = true;
 };
 
+// The render targets, each read back only when the scene needs it.
+enum GTarget { kPositionObject, kNormalTriangle, kWeights, kUvFacing, kUvDerivatives, kTargetCount };
+
 struct GBuffer {
   int width = 0, height = 0;
   std::vector<std::vector<GTriangle>> triangles;  // per object
-  Image position_object, normal_triangle, weights, uv, uv_derivatives;
+  // RGBA floats per target in GL's order (row 0 at the bottom), left
+  // uninitialized and never zero-filled: glReadPixels writes every value.
+  std::array<std::unique_ptr<float[]>, kTargetCount> targets;
 
-  GBufferSample sample(int x, int y) const;  // row 0 at the top
+  GBufferSample sample(int x, int y) const;  // row 0 at the top; unread targets give defaults
 };
 
 // Normals are transformed by normal_matrix(object index): the framework's own
 // inverse transpose for unlit scenes, the student's normalMatrix (EX2.10) for lit ones.
+// Which targets a scene's shading reads: ids always; weights for unlit
+// colors; normals and facing for lighting; uv and derivatives for textures.
+std::array<bool, kTargetCount> targetsNeeded(const Scene& scene);
+
 GBuffer rasterizeGBuffer(const GlApi& gl, const Scene& scene, const std::function<Mat3(std::size_t)>& normal_matrix);
 
 }  // namespace shadelab::detail
