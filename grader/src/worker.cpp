@@ -1,5 +1,6 @@
 #include "shadelab/grader/worker.h"
 
+#include "shadelab/gl_context.h"
 #include "shadelab/student_error.h"
 
 #include <signal.h>
@@ -154,6 +155,10 @@ std::vector<WorkerResult> renderInWorkers(const std::vector<const Scene*>& scene
   std::map<pid_t, Running> running;
   std::size_t next = 0;
   const auto limit = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.timeout_seconds));
+  // Map libOSMesa once here (a dlopen only: no context, no threads yet), so
+  // that each forked worker does not pay ~60 ms to load it again. EGL's
+  // loader also opens a display, which must not be shared across fork().
+  if (requestedGlBackend() == GlBackend::OSMesa) preloadGlLibrary(GlBackend::OSMesa);
   std::fflush(nullptr);  // nothing buffered may be written twice by a child
 
   while (next < scenes.size() || !running.empty()) {
