@@ -400,7 +400,8 @@ class Loader {
   void parseVertexColors(const Node& node, Object& object) const;
   Light parseLight(const Node& node, std::size_t index) const;
   TextureSpec parseTexture(const Node& node) const;
-  Texture8 parseTextureImage(const Node& node, std::string& description) const;
+  Texture8 parseTextureImage(const Node& node, std::string& description,
+                             textures::RowOrder order = textures::RowOrder::Texture2D) const;
   void parseTexcoords(const Node& node, Object& object) const;
   LightModel parseLightModel(const Node& node) const;
   Grading parseGrading(const Node& node) const;
@@ -472,7 +473,7 @@ Scene Loader::load() const {
     std::array<Texture8, 6> faces;
     for (std::size_t f = 0; f < 6; ++f) {
       std::string unused;
-      faces[f] = parseTextureImage(element(*n, f), unused);
+      faces[f] = parseTextureImage(element(*n, f), unused, textures::RowOrder::CubeFace);
       if (faces[f].width != faces[f].height || faces[f].width != faces[0].width)
         fail(element(*n, f), "cube-map faces must be square and all the same size; this one is " +
                                  std::to_string(faces[f].width) + "x" + std::to_string(faces[f].height));
@@ -703,7 +704,7 @@ TextureSpec Loader::parseTexture(const Node& node) const {
 
 // {"file": "path"} (relative to the scene's folder, or absolute) or
 // {"generator": "checkerboard" | "uv_grid" | "gradient", "size": [w, h], ...}.
-Texture8 Loader::parseTextureImage(const Node& node, std::string& description) const {
+Texture8 Loader::parseTextureImage(const Node& node, std::string& description, textures::RowOrder order) const {
   expectObject(node, "{\"generator\": \"checkerboard\", \"size\": [64, 64], \"squares\": 8}");
   checkKeys(node, {"file", "generator", "size", "squares", "cells", "colors"});
   if (auto f = member(node, "file")) {
@@ -715,7 +716,7 @@ Texture8 Loader::parseTextureImage(const Node& node, std::string& description) c
                    "); a relative path starts at the scene file's folder");
     description = path.filename().string();
     try {
-      return textures::load(path);
+      return textures::load(path, order);
     } catch (const std::exception& e) {
       fail(*f, std::string("cannot read the texture image: ") + e.what());
     }

@@ -51,11 +51,12 @@ Texture8 gradient(int width, int height, Color4 from, Color4 to) {
   return t;
 }
 
-Texture8 load(const std::filesystem::path& file) {
+Texture8 load(const std::filesystem::path& file, RowOrder order) {
   const Image image = readImage(file);
   Texture8 t = blank(image.width, image.height);
   for (int y = 0; y < image.height; ++y)
-    for (int x = 0; x < image.width; ++x) put(t, x, image.height - 1 - y, image.color(x, y));
+    for (int x = 0; x < image.width; ++x)
+      put(t, x, order == RowOrder::Texture2D ? image.height - 1 - y : y, image.color(x, y));
   return t;
 }
 

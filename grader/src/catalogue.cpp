@@ -58,15 +58,34 @@ std::vector<std::string> requiredFunctions(const Scene& scene) {
   };
   const bool flat = scene.shade_model == ex01::ShadeModel::Flat;
   if (scene.pipeline == Pipeline::Gl && flat) need("EX1.4 setShadeModel");
+  const bool gl = scene.pipeline == Pipeline::Gl;
+  bool textured = false;
+  for (const auto& o : scene.objects) {
+    if (!o.texture) continue;
+    textured = true;
+    if (o.texture->rescale_to_power_of_two) {
+      need("EX3.7 nearestPowerOfTwo");
+      need("EX3.8 scaleImage");
+    }
+    if (o.texture->mipmaps) need("EX3.4 halveTexture");
+    if (o.sphere_mapping) need("EX3.9 sphereMapping");
+    if (gl) {
+      for (const char* f : {"EX3.12 createTexture", "EX3.13 setTextureEnvironment", "EX3.14 drawTexturedMesh"}) need(f);
+    } else {
+      for (const char* f : {"EX3.5 levelOfDetail", "EX3.6 sampleTexture", "EX3.10 textureEnvironment"}) need(f);
+    }
+  }
+  if (scene.background_cube_map) need(gl ? "EX3.15 createCubeMap" : "EX3.11 cubeMapFace");
   if (scene.lighting) {
     for (const auto& o : scene.objects) {
       if (o.normals == NormalSource::Face) need("EX2.8 faceNormal");
       if (o.normals == NormalSource::Smooth) need("EX2.9 smoothNormals");
     }
     if (scene.pipeline == Pipeline::Gl) {
-      for (const char* f : {"EX2.11 enableLighting", "EX2.12 setLightModel", "EX2.13 setLight", "EX2.14 setMaterial",
-                            "EX2.15 drawLitMesh"})
+      for (const char* f : {"EX2.11 enableLighting", "EX2.12 setLightModel", "EX2.13 setLight", "EX2.14 setMaterial"})
         need(f);
+      if (std::any_of(scene.objects.begin(), scene.objects.end(), [](const Object& o) { return !o.texture; }))
+        need("EX2.15 drawLitMesh");
     } else {
       need("EX2.10 normalMatrix");
       need("EX2.7 shade");
@@ -83,7 +102,8 @@ std::vector<std::string> requiredFunctions(const Scene& scene) {
     return calls;
   }
   if (scene.pipeline == Pipeline::Gl) {
-    for (const auto& o : scene.objects) switch (o.draw) {
+    for (const auto& o : scene.objects)
+      if (!o.texture) switch (o.draw) {
         case GlDraw::Parallelogram: need("EX1.1 drawParallelogram"); break;
         case GlDraw::ColoredMesh3f: need("EX1.2 drawColoredMesh3f"); break;
         case GlDraw::ColoredMesh3ub:
@@ -91,7 +111,7 @@ std::vector<std::string> requiredFunctions(const Scene& scene) {
           need("EX1.5 floatToUnorm8");
           break;
       }
-  } else if (scene.pipeline == Pipeline::Phong) {
+  } else if (scene.pipeline == Pipeline::Phong && !textured) {
     need(flat ? "EX1.7 provokingVertex" : "EX1.8 interpolateSmooth");
   }
   return calls;

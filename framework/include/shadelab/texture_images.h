@@ -17,10 +17,13 @@ Texture8 checkerboard(int width, int height, int squares, Color4 a, Color4 b);
 Texture8 uvGrid(int width, int height, int cells);
 // A linear ramp from `from` at s = 0 to `to` at s = 1 (texel centres).
 Texture8 gradient(int width, int height, Color4 from, Color4 to);
-// Any image OpenImageIO reads; the picture's top row becomes the last row
-// (t = 1), so it appears upright on a quad whose t grows upward. Throws
-// ImageError naming the file.
-Texture8 load(const std::filesystem::path& file);
+// Any image OpenImageIO reads. For a 2D texture the picture's top row becomes
+// the last row (t = 1), so it appears upright on a quad whose t grows upward.
+// A cube-map face keeps the file's row order: GL's face table runs t downward
+// (tc = -y on the side faces), so row 0 is the top seen from inside the cube.
+// Throws ImageError naming the file.
+enum class RowOrder { Texture2D, CubeFace };
+Texture8 load(const std::filesystem::path& file, RowOrder order = RowOrder::Texture2D);
 
 // b / 255 per component.
 Texture toFloat(const Texture8& image);
