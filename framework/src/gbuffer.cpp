@@ -7,6 +7,10 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <cmath>
+#include <cstdlib>
+#include <new>
+
+#include <sys/mman.h>
 #include <string>
 
 namespace shadelab::detail {
@@ -164,6 +168,17 @@ GBufferSample GBuffer::sample(int x, int y) const {
   return s;
 }
 
+void HugePageBuffer::Free::operator()(float* p) const { std::free(p); }
+
+std::unique_ptr<float[], HugePageBuffer::Free> HugePageBuffer::allocate(std::size_t floats) {
+  constexpr std::size_t kHugePage = 2u << 20;
+  const std::size_t bytes = (floats * sizeof(float) + kHugePage - 1) / kHugePage * kHugePage;
+  void* p = std::aligned_alloc(kHugePage, bytes);
+  if (p == nullptr) throw std::bad_alloc();
+  madvise(p, bytes, MADV_HUGEPAGE);  // advice only: without THP it is plain memory
+  return std::unique_ptr<float[], Free>(static_cast<float*>(p));
+}
+
 std::array<bool, kTargetCount> targetsNeeded(const Scene& scene) {
   bool textured = false;
   for (const Object& o : scene.objects) textured = textured || o.texture.has_value();
@@ -222,7 +237,7 @@ GBuffer rasterizeGBuffer(const GlApi& gl, const Scene& scene, const std::functio
   const std::size_t floats = static_cast<std::size_t>(scene.width) * scene.height * 4;
   for (int t = 0; t < kTargetCount; ++t) {
     if (!needed[t]) continue;
-    g.targets[t].reset(new float[floats]);  // not value-initialized: no 4 MB memset per target
+    g.targets[t] = HugePageBuffer::allocate(floats);  // uninitialized: glReadPixels writes it all
     fb.readFloats(t, g.targets[t].get());
   }
   return g;

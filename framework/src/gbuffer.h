@@ -42,6 +42,13 @@ struct GBufferSample {
   bool front_facing = true;
 };
 
+// Large read-back buffers on transparent huge pages where the kernel offers
+// them: the fresh pages' faults, not the copies, dominated read-back time.
+struct HugePageBuffer {
+  struct Free { void operator()(float* p) const; };
+  static std::unique_ptr<float[], Free> allocate(std::size_t floats);
+};
+
 // The render targets, each read back only when the scene needs it.
 enum GTarget { kPositionObject, kNormalTriangle, kWeights, kUvFacing, kUvDerivatives, kTargetCount };
 
@@ -50,7 +57,7 @@ struct GBuffer {
   std::vector<std::vector<GTriangle>> triangles;  // per object
   // RGBA floats per target in GL's order (row 0 at the bottom), left
   // uninitialized and never zero-filled: glReadPixels writes every value.
-  std::array<std::unique_ptr<float[]>, kTargetCount> targets;
+  std::array<std::unique_ptr<float[], HugePageBuffer::Free>, kTargetCount> targets;
 
   GBufferSample sample(int x, int y) const;  // row 0 at the top; unread targets give defaults
 };
