@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <cstring>
 #include <iostream>
 #include <thread>
 
@@ -18,6 +19,20 @@ using namespace shadelab;
 using namespace shadelab::grader;
 
 namespace {
+
+// Rendering's cost is dominated by page faults on fresh buffers (llvmpipe's
+// render targets, read-backs); malloc on transparent huge pages cuts grading
+// time by a third (docs/performance.md). glibc reads GLIBC_TUNABLES only at
+// start-up, so the CLI re-executes itself once with it; workers inherit it.
+void enableHugePageMalloc(char** argv) {
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  if (tunables != nullptr && std::strstr(tunables, "glibc.malloc.hugetlb") != nullptr) return;
+  const std::string value = tunables != nullptr && *tunables != '\0'
+                                ? std::string(tunables) + ":glibc.malloc.hugetlb=1"
+                                : std::string("glibc.malloc.hugetlb=1");
+  setenv("GLIBC_TUNABLES", value.c_str(), 1);
+  execv("/proc/self/exe", argv);  // returns only on failure: then carry on without
+}
 
 fs::path executableDir() { return fs::canonical("/proc/self/exe").parent_path(); }
 
@@ -111,6 +126,7 @@ int gradeCommand(const Common& c, const std::vector<std::string>& patterns, cons
 }  // namespace
 
 int main(int argc, char** argv) {
+  enableHugePageMalloc(argv);
   CLI::App app{"shadelab: color, lighting and texture exercises with automated grading"};
   app.require_subcommand(1);
   Common common;
