@@ -4,6 +4,7 @@
 #include "shadelab/grader/grade.h"
 #include "shadelab/grader/refs.h"
 #include "shadelab/grader/report.h"
+#include "shadelab/atomic_file.h"
 
 #include <CLI/CLI.hpp>
 
@@ -123,6 +124,40 @@ int gradeCommand(const Common& c, const std::vector<std::string>& patterns, cons
   return run.allPassed() ? 0 : 1;
 }
 
+// Any two images, with a scene's tolerance (or the default one): the verdict,
+// the metrics and the points, for instructors checking a tolerance.
+int compareCommand(const Common& c, const std::string& actual_file, const std::string& expected_file,
+                   const std::string& scene_arg, const std::string& json) {
+  Tolerance tolerance;
+  double max_points = 1;
+  if (!scene_arg.empty()) {
+    const Scene scene = loadScene(findScene(c, scene_arg));
+    tolerance = scene.grading.tolerance;
+    max_points = scene.grading.points;
+  }
+  const Image actual = readImage(actual_file), expected = readImage(expected_file);
+  const Comparison r = compareImages(actual, expected, tolerance);
+  const double points = r.passed ? max_points : 0;
+  if (!r.same_size)
+    std::cout << "fail: the images differ in size (" << actual.width << "x" << actual.height << " vs "
+              << expected.width << "x" << expected.height << ")\n";
+  else
+    std::cout << (r.passed ? "pass" : "fail") << ": " << r.failing_pixels << " pixels (" << 100 * r.failing_fraction
+              << "%) differ by more than " << tolerance.channel_threshold << "/255 (allowed "
+              << 100 * tolerance.max_failing_fraction << "%); max error " << r.max_error << "/255, RMSE " << r.rmse
+              << "/255; " << points << "/" << max_points << " points\n";
+  for (const auto& p : r.worst)
+    std::cout << "  (" << p.x << ", " << p.y << ") error " << p.error << "/255\n";
+  if (!json.empty())
+    writeFileAtomically(json, nlohmann::json{{"passed", r.passed}, {"same_size", r.same_size},
+                                             {"max_error", r.max_error}, {"rmse", r.rmse},
+                                             {"failing_pixels", r.failing_pixels},
+                                             {"failing_fraction", r.failing_fraction}, {"points", points},
+                                             {"max_points", max_points}}
+                                      .dump(2) + "\n");
+  return r.passed ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -157,6 +192,14 @@ int main(int argc, char** argv) {
   addRoot(grade_cmd, common);
   addWorkers(grade_cmd, common);
 
+  auto* compare = app.add_subcommand("compare", "compare any two images with a scene's (or the default) tolerance");
+  std::string compare_actual, compare_expected, compare_scene, compare_json;
+  compare->add_option("actual", compare_actual, "the image to grade")->required()->check(CLI::ExistingFile);
+  compare->add_option("expected", compare_expected, "the reference")->required()->check(CLI::ExistingFile);
+  compare->add_option("--scene", compare_scene, "take the tolerance and points of this scene (file or id)");
+  compare->add_option("--json", compare_json, "also write the result as JSON");
+  addRoot(compare, common);
+
   auto* refs = app.add_subcommand("refs", "reference images, made from the solutions");
   refs->require_subcommand(1);
   std::vector<std::string> refs_patterns;
@@ -180,6 +223,7 @@ int main(int argc, char** argv) {
     if (*list) return listCommand(common, list_json, list_held_out);
     if (*render) return renderCommand(common, render_scene, render_out);
     if (*grade_cmd) return gradeCommand(common, patterns, report_dir, json_file, held_out);
+    if (*compare) return compareCommand(common, compare_actual, compare_expected, compare_scene, compare_json);
     RefsOptions options{common.root, common.workers("solutions"), refs_patterns};
     if (*refs_update) return updateReferences(options, std::cout);
     if (*refs_check) return checkReferences(options, std::cout);

@@ -135,3 +135,18 @@ TEST(Cli, HostileImplementationCostsOnlyItsOwnScenes) {
   EXPECT_EQ(status["triangle_smooth_math"], "fail") << "NaN colors";
   EXPECT_EQ(report["points"], 0);
 }
+
+TEST(Cli, CompareGivesTheVerdictAndExitCode) {
+  const fs::path refs = fs::path(SHADELAB_SOURCE_ROOT) / "exercises/01_color/refs";
+  const std::string same = (refs / "parallelogram.png").string();
+  const std::string other = (refs / "parallelogram_sky.png").string();
+  const fs::path json = tempDir("compare") / "compare.json";
+  CommandResult run = runShadelab("compare " + same + " " + same + " --scene 01_color/parallelogram --json " + json.string());
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("pass"), std::string::npos) << run.output;
+  EXPECT_EQ(readJson(json)["points"], 2) << "the scene's points";
+  run = runShadelab("compare " + other + " " + same);
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  EXPECT_NE(run.output.find("fail"), std::string::npos) << run.output;
+  EXPECT_EQ(runShadelab("compare /no/such.png " + same).exit_code, 2);
+}
