@@ -39,35 +39,22 @@ if(TARGET shadelab_solutions)
 else()
   set(SHADELAB_UNIT_IMPL "${CMAKE_BINARY_DIR}/modules/shadelab_exercises.so")
 endif()
-shadelab_add_test(ex01_unit_tests
-  exercises/ex01_color_test.cpp
-  LABELS unit
-  LIBS shadelab::framework)
-target_compile_definitions(ex01_unit_tests PRIVATE SHADELAB_UNIT_IMPL="${SHADELAB_UNIT_IMPL}")
-add_dependencies(ex01_unit_tests shadelab_exercises)
+# shadelab_add_unit_test(NAME SOURCE): one exercise's unit tests, loading the
+# module at SHADELAB_UNIT_IMPL (overridable at run time with SHADELAB_IMPL).
+function(shadelab_add_unit_test name source)
+  shadelab_add_test(${name} ${source} LABELS unit LIBS shadelab::framework)
+  target_compile_definitions(${name} PRIVATE SHADELAB_UNIT_IMPL="${SHADELAB_UNIT_IMPL}")
+  add_dependencies(${name} shadelab_exercises)
+  if(TARGET shadelab_solutions)
+    add_dependencies(${name} shadelab_solutions)
+  endif()
+endfunction()
+
+shadelab_add_unit_test(ex01_unit_tests exercises/ex01_color_test.cpp)
+shadelab_add_unit_test(ex02_unit_tests exercises/ex02_lighting_test.cpp)
+shadelab_add_unit_test(ex03_unit_tests exercises/ex03_texture_test.cpp)
 if(TARGET shadelab_solutions)
   add_dependencies(implementation_tests shadelab_solutions)
-  add_dependencies(ex01_unit_tests shadelab_solutions)
-endif()
-
-shadelab_add_test(ex02_unit_tests
-  exercises/ex02_lighting_test.cpp
-  LABELS unit
-  LIBS shadelab::framework)
-target_compile_definitions(ex02_unit_tests PRIVATE SHADELAB_UNIT_IMPL="${SHADELAB_UNIT_IMPL}")
-add_dependencies(ex02_unit_tests shadelab_exercises)
-if(TARGET shadelab_solutions)
-  add_dependencies(ex02_unit_tests shadelab_solutions)
-endif()
-
-shadelab_add_test(ex03_unit_tests
-  exercises/ex03_texture_test.cpp
-  LABELS unit
-  LIBS shadelab::framework)
-target_compile_definitions(ex03_unit_tests PRIVATE SHADELAB_UNIT_IMPL="${SHADELAB_UNIT_IMPL}")
-add_dependencies(ex03_unit_tests shadelab_exercises)
-if(TARGET shadelab_solutions)
-  add_dependencies(ex03_unit_tests shadelab_solutions)
 endif()
 
 # A hostile implementation for the end-to-end tests (segfault, hang, abort, exit).
