@@ -4,6 +4,7 @@
 #include "pipelines.h"
 
 #include <chrono>
+#include <cmath>
 
 namespace shadelab {
 
@@ -18,6 +19,7 @@ RenderResult renderScene(const Scene& scene, const Implementation& impl) {
       break;
     case Pipeline::Phong:
       result.image = detail::renderPhongPipeline(context->gl(), scene, impl);
+      result.numeric = findNumericIssues(result.image);
       quantizeToUnorm8(result.image);  // what an 8-bit framebuffer would hold
       break;
     case Pipeline::Gouraud:
@@ -26,6 +28,25 @@ RenderResult renderScene(const Scene& scene, const Implementation& impl) {
   }
   result.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return result;
+}
+
+NumericIssues findNumericIssues(const Image& image) {
+  // Below -half an 8-bit step: GL's interpolated barycentric weights can be a
+  // few ulps below 0 on triangle edges, which is no fault of the student's.
+  constexpr float kNegative = -0.5f / 255.0f;
+  NumericIssues n;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const float* p = image.at(x, y);
+      bool bad = false;
+      for (int c = 0; c < 4; ++c) {
+        if (std::isnan(p[c])) ++n.nan, bad = true;
+        else if (std::isinf(p[c])) ++n.inf, bad = true;
+        else if (p[c] < kNegative) ++n.negative, bad = true;
+      }
+      if (bad && n.first_x < 0) n.first_x = x, n.first_y = y;
+    }
+  return n;
 }
 
 }  // namespace shadelab

@@ -86,6 +86,7 @@ GradeRun grade(const GradeOptions& options) {
     g.render_ms = r.render.milliseconds;
     g.gl = r.render.gl;
     g.gl_errors = r.render.gl_errors;
+    g.numeric = r.render.numeric;
     g.status = statusOf(r.outcome);
     g.message = r.message;
     std::optional<Image> expected;

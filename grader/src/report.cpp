@@ -36,6 +36,10 @@ void printTable(const GradeRun& run, std::ostream& out) {
         << (s.status == Status::NotImplemented ? std::string("-") : fixed(s.render_ms, 1)) << "\n";
     if (s.status != Status::Pass) out << "    " << s.message << "\n";
     for (const auto& e : s.gl_errors) out << "    GL reported " << e << " during the student's calls\n";
+    if (s.numeric.any())
+      out << "    your output had " << s.numeric.nan << " NaN, " << s.numeric.inf << " infinite and " << s.numeric.negative
+          << " negative channel values (first at pixel " << s.numeric.first_x << ", " << s.numeric.first_y
+          << "); the framebuffer would hide them, the grade does not\n";
   }
   out << "total " << fixed(run.points, 1) << "/" << fixed(run.max_points, 1) << " points, "
       << std::count_if(run.scenes.begin(), run.scenes.end(), [](const auto& s) { return s.status == Status::Pass; })
@@ -66,6 +70,8 @@ nlohmann::json toJson(const GradeRun& run) {
                      {"failing_pixels", s.comparison.failing_pixels},
                      {"failing_fraction", s.comparison.failing_fraction}}},
         {"worst_pixels", worst}, {"gl_errors", s.gl_errors}, {"files", files},
+        {"numeric", {{"nan", s.numeric.nan}, {"inf", s.numeric.inf}, {"negative", s.numeric.negative},
+                     {"first_pixel", {s.numeric.first_x, s.numeric.first_y}}}},
         {"renderer", {{"backend", s.gl.backend}, {"version", s.gl.version}, {"renderer", s.gl.renderer},
                       {"vendor", s.gl.vendor}}},
     });

@@ -66,6 +66,7 @@ void writeResult(const fs::path& file, const WorkerResult& r) {
   w.str(r.render.gl.backend); w.str(r.render.gl.version); w.str(r.render.gl.renderer); w.str(r.render.gl.vendor);
   w.pod<std::uint64_t>(r.render.gl_errors.size());
   for (const auto& e : r.render.gl_errors) w.str(e);
+  w.pod(r.render.numeric);
   w.pod(r.render.image.width); w.pod(r.render.image.height);
   w.floats(r.render.image.pixels);
   w.ok();
@@ -79,6 +80,7 @@ WorkerResult readResult(const fs::path& file) {
   r.render.milliseconds = in.pod<double>();
   r.render.gl.backend = in.str(); r.render.gl.version = in.str(); r.render.gl.renderer = in.str(); r.render.gl.vendor = in.str();
   for (auto n = in.pod<std::uint64_t>(); n > 0 && n < 64; --n) r.render.gl_errors.push_back(in.str());
+  r.render.numeric = in.pod<NumericIssues>();
   r.render.image.width = in.pod<int>(); r.render.image.height = in.pod<int>();
   r.render.image.pixels = in.floats();
   if (!in.ok() || r.render.image.pixels.size() != std::size_t(r.render.image.width) * r.render.image.height * 4)

@@ -19,6 +19,8 @@ TEST(Cli, SolutionsPassEveryScene) {
     EXPECT_EQ(scene["points"], scene["max_points"]) << scene["id"];
     EXPECT_GT(scene["render_ms"].get<double>(), 0) << scene["id"] << ": render time is reported";
     EXPECT_FALSE(scene["renderer"]["renderer"].get<std::string>().empty()) << scene["id"];
+    EXPECT_EQ(scene["numeric"]["nan"], 0) << scene["id"] << ": the solutions never produce NaN";
+    EXPECT_EQ(scene["numeric"]["negative"], 0) << scene["id"] << ": nor values below -0.5/255";
   }
   EXPECT_TRUE(fs::exists(dir / "report/report.json"));
   EXPECT_TRUE(fs::exists(dir / "report/01_color/parallelogram.actual.png"));
@@ -133,6 +135,11 @@ TEST(Cli, HostileImplementationCostsOnlyItsOwnScenes) {
   EXPECT_EQ(status["triangle_flat_3f"], "error") << "exit(0) in setShadeModel";
   EXPECT_EQ(status["quad_flat_math"], "error") << "provokingVertex returned 7";
   EXPECT_EQ(status["triangle_smooth_math"], "fail") << "NaN colors";
+  for (const auto& s : report["scenes"])
+    if (s["name"] == "triangle_smooth_math") {
+      EXPECT_GT(s["numeric"]["nan"].get<long>(), 1000) << "the NaNs are counted, not clamped away: " << s["numeric"];
+      EXPECT_GE(s["numeric"]["first_pixel"][0].get<int>(), 0) << "and located";
+    }
   EXPECT_EQ(report["points"], 0);
 }
 

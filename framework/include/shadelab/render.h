@@ -12,12 +12,24 @@
 
 namespace shadelab {
 
+// Non-finite or negative values in the student's float output (phong pipeline),
+// counted before the 8-bit framebuffer would hide them: numerical stability is
+// graded, not clamped away.
+struct NumericIssues {
+  long nan = 0, inf = 0, negative = 0;  // channel values (negative: below -0.5/255)
+  int first_x = -1, first_y = -1;       // the first pixel with any of them, row 0 at the top
+  bool any() const { return nan + inf + negative > 0; }
+};
+
 struct RenderResult {
   Image image;                          // 8-bit values as floats k/255, row 0 at the top
   double milliseconds = 0;              // drawing + shading + read-back, without context creation
   GlInfo gl;                            // the context that rendered it
   std::vector<std::string> gl_errors;   // glGetError codes left by the student's GL calls
+  NumericIssues numeric;
 };
+
+NumericIssues findNumericIssues(const Image& image);
 
 // A fresh GL context per call: whatever state a student's code leaves behind
 // cannot leak into the next scene. Exceptions from student code (NotImplemented

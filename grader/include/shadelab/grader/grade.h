@@ -28,6 +28,7 @@ struct SceneGrade {
   double render_ms = 0;
   GlInfo gl;
   std::vector<std::string> gl_errors;
+  NumericIssues numeric;
   std::map<std::string, std::filesystem::path> files;  // "actual", "expected", "difference"
 };
 
