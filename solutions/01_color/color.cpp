@@ -1,22 +1,12 @@
 // Exercise 01 - Color: reference solution (instructors only).
 #include "shadelab/api/ex01_color.h"
+#include "../gl_primitive.h"
 
 #include <GL/gl.h>
 
 #include <cmath>
 
 namespace shadelab::ex01 {
-
-namespace {
-GLenum beginMode(PrimitiveKind kind) {
-  switch (kind) {
-    case PrimitiveKind::Triangles: return GL_TRIANGLES;
-    case PrimitiveKind::Quads: return GL_QUADS;
-    case PrimitiveKind::Polygon: return GL_POLYGON;
-  }
-  return GL_TRIANGLES;
-}
-}  // namespace
 
 void drawParallelogram(const float color[3]) {
   glBegin(GL_QUADS);
@@ -29,7 +19,7 @@ void drawParallelogram(const float color[3]) {
 }
 
 void drawColoredMesh3f(const Mesh& mesh) {
-  glBegin(beginMode(mesh.primitive));
+  glBegin(solutions::beginMode(mesh.primitive));
   for (std::uint32_t i : mesh.indices) {
     const Color4& c = mesh.colors[i];
     glColor3f(c.r, c.g, c.b);
@@ -40,7 +30,7 @@ void drawColoredMesh3f(const Mesh& mesh) {
 }
 
 void drawColoredMesh3ub(const Mesh& mesh) {
-  glBegin(beginMode(mesh.primitive));
+  glBegin(solutions::beginMode(mesh.primitive));
   for (std::uint32_t i : mesh.indices) {
     const Color4& c = mesh.colors[i];
     glColor3ub(floatToUnorm8(c.r), floatToUnorm8(c.g), floatToUnorm8(c.b));

@@ -1,5 +1,6 @@
 // Exercise 02 - Lighting: reference solution (instructors only).
 #include "shadelab/api/ex02_lighting.h"
+#include "../gl_primitive.h"
 
 #include "../mistakes.h"
 
@@ -22,14 +23,6 @@ Vec3 safeNormalize(const Vec3& v) {
 // x^s for x >= 0, with 0^0 = 1 (GL's limit for shininess 0).
 float power(float x, float s) { return s == 0.0f ? 1.0f : std::pow(x, s); }
 
-GLenum beginMode(PrimitiveKind kind) {
-  switch (kind) {
-    case PrimitiveKind::Triangles: return GL_TRIANGLES;
-    case PrimitiveKind::Quads: return GL_QUADS;
-    case PrimitiveKind::Polygon: return GL_POLYGON;
-  }
-  return GL_TRIANGLES;
-}
 }  // namespace
 
 Vec3 reflect(const Vec3& l, const Vec3& n) {
@@ -145,7 +138,7 @@ void setMaterial(const Material& m) {
 }
 
 void drawLitMesh(const Mesh& mesh) {
-  glBegin(beginMode(mesh.primitive));
+  glBegin(solutions::beginMode(mesh.primitive));
   for (std::uint32_t i : mesh.indices) {
     const Vec3& n = mesh.normals[i];
     glNormal3f(n.x, n.y, n.z);

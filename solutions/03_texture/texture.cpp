@@ -1,5 +1,6 @@
 // Exercise 03 - Texture: reference solution (instructors only).
 #include "shadelab/api/ex03_texture.h"
+#include "../gl_primitive.h"
 
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
@@ -57,14 +58,6 @@ GLint glMinFilter(Filter min, MipFilter mip) {
   return GL_NEAREST;
 }
 
-GLenum beginMode(PrimitiveKind kind) {
-  switch (kind) {
-    case PrimitiveKind::Triangles: return GL_TRIANGLES;
-    case PrimitiveKind::Quads: return GL_QUADS;
-    case PrimitiveKind::Polygon: return GL_POLYGON;
-  }
-  return GL_TRIANGLES;
-}
 }  // namespace
 
 int wrapIndex(long long i, int size, WrapMode mode) {
@@ -263,7 +256,7 @@ void setTextureEnvironment(EnvMode mode) {
 }
 
 void drawTexturedMesh(const Mesh& mesh) {
-  glBegin(beginMode(mesh.primitive));
+  glBegin(solutions::beginMode(mesh.primitive));
   for (std::uint32_t i : mesh.indices) {
     const Vec2& uv = mesh.texcoords[i];
     glTexCoord2f(uv.x, uv.y);
