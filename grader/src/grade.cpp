@@ -11,11 +11,14 @@ namespace fs = std::filesystem;
 const char* toString(Status status) {
   switch (status) {
     case Status::Pass: return "pass";
+    case Status::Warn: return "warn";
     case Status::Fail: return "fail";
     case Status::NotImplemented: return "not implemented";
+    case Status::CompileError: return "compile error";
     case Status::Error: return "error";
     case Status::Crash: return "crash";
     case Status::Timeout: return "timeout";
+    case Status::OutOfMemory: return "out of memory";
     case Status::MissingReference: return "no reference";
   }
   return "?";
@@ -23,7 +26,7 @@ const char* toString(Status status) {
 
 bool GradeRun::allPassed() const {
   for (const auto& s : scenes)
-    if (s.status != Status::Pass) return false;
+    if (s.status != Status::Pass && s.status != Status::Warn) return false;
   return !scenes.empty();
 }
 
@@ -35,6 +38,7 @@ Status statusOf(Outcome outcome) {
     case Outcome::NotImplemented: return Status::NotImplemented;
     case Outcome::Crashed: return Status::Crash;
     case Outcome::TimedOut: return Status::Timeout;
+    case Outcome::OutOfMemory: return Status::OutOfMemory;
     case Outcome::StudentError:
     case Outcome::FrameworkError: return Status::Error;
   }

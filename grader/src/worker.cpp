@@ -28,6 +28,7 @@ const char* toString(Outcome outcome) {
     case Outcome::FrameworkError: return "framework error";
     case Outcome::Crashed: return "crash";
     case Outcome::TimedOut: return "timeout";
+    case Outcome::OutOfMemory: return "out of memory";
   }
   return "?";
 }

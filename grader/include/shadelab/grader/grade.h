@@ -13,7 +13,18 @@
 
 namespace shadelab::grader {
 
-enum class Status { Pass, Fail, NotImplemented, Error, Crash, Timeout, MissingReference };
+enum class Status {
+  Pass,
+  Warn,              // passes, but close to the limit: full points, a note
+  Fail,
+  NotImplemented,
+  CompileError,      // batch: the submission did not build
+  Error,             // the student's code threw or broke a contract
+  Crash,             // the worker died from a signal
+  Timeout,
+  OutOfMemory,       // the worker ran out of its address-space limit
+  MissingReference,
+};
 const char* toString(Status status);
 
 struct SceneGrade {

@@ -18,6 +18,7 @@ enum class Outcome {
   FrameworkError,  // the framework failed (GL unavailable, ...): not the student's fault
   Crashed,         // the worker died from a signal
   TimedOut,        // killed after the time limit
+  OutOfMemory,     // hit the address-space limit (std::bad_alloc or a failed mmap)
 };
 
 const char* toString(Outcome outcome);
