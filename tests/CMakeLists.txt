@@ -102,3 +102,9 @@ add_test(NAME gl_backend.unknown_is_a_usage_error COMMAND shadelab render 01_col
 set_tests_properties(gl_backend.unknown_is_a_usage_error PROPERTIES
   ENVIRONMENT "SHADELAB_GL=vulkan" LABELS e2e TIMEOUT 60
   PASS_REGULAR_EXPRESSION "SHADELAB_GL=vulkan is not a GL backend; use osmesa or egl")
+
+# The grader's comparison model and reports, in process.
+shadelab_add_test(grader_tests
+  grader/compare_test.cpp
+  LABELS grader
+  LIBS shadelab::grader)

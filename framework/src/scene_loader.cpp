@@ -48,7 +48,10 @@
 //     }],
 //     "light_model": {"ambient": [r, g, b(, a)], "local_viewer": bool, "two_side": bool},
 //     "grading": {"points": > 0, "visibility": "public" | "hidden",
-//                 "tolerance": {"channel_threshold": [0, 255], "max_failing_fraction": [0, 1]}}
+//                 "tolerance": {"channel_threshold": [0, 255], "position_tolerance": [0, 4],
+//                               "max_failing_fraction": [0, 1], "max_rmse": (0, 255],
+//                               "zero_credit_fraction": [0, 1], "why": "text"}}
+//   Defaults for every field of "grading" come from the exercise's grading.json.
 //   }
 #include <algorithm>
 #include <charconv>
@@ -241,9 +244,12 @@ std::string exerciseOf(const fs::path& file) {
 
 class Loader {
  public:
-  Loader(fs::path file, const JsonLocator& locator) : file_(std::move(file)), locator_(locator) {}
+  Loader(fs::path file, const JsonLocator& locator, Grading defaults = {})
+      : file_(std::move(file)), locator_(locator), defaults_(std::move(defaults)) {}
 
   Scene load() const;
+  // An exercise's grading.json: {"about": "...", "grading": {"points": 1, "tolerance": {...}}}.
+  Grading loadGradingDefaults() const;
 
  private:
   using Keys = std::vector<std::string_view>;
@@ -404,10 +410,12 @@ class Loader {
                              textures::RowOrder order = textures::RowOrder::Texture2D) const;
   void parseTexcoords(const Node& node, Object& object) const;
   LightModel parseLightModel(const Node& node) const;
-  Grading parseGrading(const Node& node) const;
+  Grading parseGrading(const Node& node, Grading base, bool allow_visibility = true) const;
+  Tolerance parseTolerance(const Node& node, Tolerance base) const;
 
   fs::path file_;
   const JsonLocator& locator_;
+  Grading defaults_;
 };
 
 const std::string kGlInvalid = " (GL rejects other values with GL_INVALID_VALUE)";
@@ -512,8 +520,18 @@ Scene Loader::load() const {
          "\"lights\"; an unlit scene uses \"gl\" or \"phong\"");
   }
   if (auto n = member(root, "light_model")) scene.light_model = parseLightModel(*n);
-  if (auto n = member(root, "grading")) scene.grading = parseGrading(*n);
+  scene.grading = defaults_;
+  if (auto n = member(root, "grading")) scene.grading = parseGrading(*n, defaults_);
   return scene;
+}
+
+Grading Loader::loadGradingDefaults() const {
+  const Node root{&locator_.root(), "", ""};
+  expectObject(root, "{\"grading\": {\"points\": 1, \"tolerance\": {\"channel_threshold\": 1}}}");
+  checkKeys(root, {"about", "grading"});
+  if (auto n = member(root, "about")) (void)string(*n);
+  if (auto n = member(root, "grading")) return parseGrading(*n, Grading{}, false);
+  return Grading{};
 }
 
 Camera Loader::parseCamera(const Node& node, float aspect) const {
@@ -1027,10 +1045,13 @@ LightModel Loader::parseLightModel(const Node& node) const {
   return model;
 }
 
-Grading Loader::parseGrading(const Node& node) const {
+Grading Loader::parseGrading(const Node& node, Grading grading, bool allow_visibility) const {
   expectObject(node, "{\"points\": 2, \"tolerance\": {\"channel_threshold\": 2}}");
-  checkKeys(node, {"points", "visibility", "tolerance"});
-  Grading grading;
+  if (allow_visibility) {
+    checkKeys(node, {"points", "visibility", "tolerance"});
+  } else {
+    checkKeys(node, {"points", "tolerance"});
+  }
   if (auto n = member(node, "points")) {
     grading.points = real(*n);
     if (!(grading.points > 0)) fail(*n, n->path + " must be > 0; got " + shown(**n));
@@ -1039,49 +1060,84 @@ Grading Loader::parseGrading(const Node& node) const {
     grading.visibility =
         choice<Visibility>(*n, {{"public", Visibility::Public}, {"hidden", Visibility::Hidden}});
   }
-  if (auto t = member(node, "tolerance")) {
-    expectObject(*t, "{\"channel_threshold\": 2, \"max_failing_fraction\": 0.001}");
-    checkKeys(*t, {"channel_threshold", "max_failing_fraction"});
-    if (auto n = member(*t, "channel_threshold")) {
-      grading.tolerance.channel_threshold = integer(*n, 0, 255);
+  if (auto t = member(node, "tolerance")) grading.tolerance = parseTolerance(*t, grading.tolerance);
+  return grading;
+}
+
+Tolerance Loader::parseTolerance(const Node& node, Tolerance tolerance) const {
+  expectObject(node, "{\"channel_threshold\": 2, \"max_failing_fraction\": 0.001, \"why\": \"...\"}");
+  checkKeys(node, {"channel_threshold", "position_tolerance", "max_failing_fraction", "max_rmse",
+                   "zero_credit_fraction", "why"});
+  const auto share = [&](const Node& n) {
+    const double fraction = real(n);
+    if (!(fraction >= 0 && fraction <= 1)) {
+      fail(n, n.path + " must be in [0, 1] (a share of the pixels); got " + shown(*n));
     }
-    if (auto n = member(*t, "max_failing_fraction")) {
-      const double fraction = real(*n);
-      if (!(fraction >= 0 && fraction <= 1)) {
-        fail(*n, n->path + " must be in [0, 1] (a share of the pixels); got " + shown(**n));
-      }
-      grading.tolerance.max_failing_fraction = fraction;
+    return fraction;
+  };
+  if (auto n = member(node, "channel_threshold")) tolerance.channel_threshold = integer(*n, 0, 255);
+  if (auto n = member(node, "position_tolerance")) tolerance.position_tolerance = integer(*n, 0, 4);
+  if (auto n = member(node, "max_failing_fraction")) tolerance.max_failing_fraction = share(*n);
+  if (auto n = member(node, "zero_credit_fraction")) tolerance.zero_credit_fraction = share(*n);
+  if (auto n = member(node, "max_rmse")) {
+    tolerance.max_rmse = real(*n);
+    if (!(tolerance.max_rmse > 0 && tolerance.max_rmse <= 255)) {
+      fail(*n, n->path + " must be in (0, 255] (8-bit steps); got " + shown(**n));
     }
   }
-  return grading;
+  if (auto n = member(node, "why")) tolerance.why = string(*n);
+  if (tolerance.zero_credit_fraction < tolerance.max_failing_fraction) {
+    fail(node, name(node) + ": zero_credit_fraction (" + std::to_string(tolerance.zero_credit_fraction) +
+                   ") must be at least max_failing_fraction (" + std::to_string(tolerance.max_failing_fraction) +
+                   "): partial credit falls from the second to the first");
+  }
+  return tolerance;
 }
 
 }  // namespace
 
-Scene loadScene(const std::filesystem::path& file) {
+namespace {
+
+JsonLocator parseJsonFile(const fs::path& file, const char* what) {
   std::error_code error;
   if (fs::is_directory(file, error)) {
-    throw SceneError(file, 0, 0, "this is a folder; give the path of a scene's .json file");
+    throw SceneError(file, 0, 0, std::string("this is a folder; give the path of a ") + what + " (.json)");
   }
   std::ifstream in(file, std::ios::binary);
   if (!in) {
     throw SceneError(file, 0, 0,
-                     fs::exists(file, error) ? "cannot read the scene file (check its permissions)"
-                                             : "no such scene file");
+                     fs::exists(file, error) ? "cannot read the file (check its permissions)"
+                                             : std::string("no such ") + what);
   }
   std::ostringstream text;
   text << in.rdbuf();
-  if (in.bad()) throw SceneError(file, 0, 0, "cannot read the scene file");
+  if (in.bad()) throw SceneError(file, 0, 0, "cannot read the file");
+  try {
+    return JsonLocator(std::move(text).str());
+  } catch (const detail::JsonSyntaxError& syntax) {
+    throw SceneError(file, syntax.position().line, syntax.position().column,
+                     std::string("invalid JSON: ") + syntax.what());
+  }
+}
 
-  const JsonLocator locator = [&] {
-    try {
-      return JsonLocator(std::move(text).str());
-    } catch (const detail::JsonSyntaxError& syntax) {
-      throw SceneError(file, syntax.position().line, syntax.position().column,
-                       std::string("invalid JSON: ") + syntax.what());
-    }
-  }();
-  return Loader(file, locator).load();
+}  // namespace
+
+fs::path gradingDefaultsFile(const fs::path& scene_file) {
+  // <root>/{exercises|solutions}/NN_name/scenes/x.json -> <root>/exercises/NN_name/grading.json
+  const fs::path exercise_dir = scene_file.parent_path().parent_path();
+  return exercise_dir.parent_path().parent_path() / "exercises" / exercise_dir.filename() / "grading.json";
+}
+
+Grading loadGradingDefaults(const fs::path& file) {
+  std::error_code error;
+  if (!fs::exists(file, error)) return Grading{};
+  const JsonLocator locator = parseJsonFile(file, "grading defaults file");
+  return Loader(file, locator).loadGradingDefaults();
+}
+
+Scene loadScene(const std::filesystem::path& file) {
+  const JsonLocator locator = parseJsonFile(file, "scene file");
+  return Loader(file, locator, loadGradingDefaults(gradingDefaultsFile(file))).load();
 }
 
 }  // namespace shadelab

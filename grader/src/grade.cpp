@@ -45,15 +45,6 @@ Status statusOf(Outcome outcome) {
   return Status::Error;
 }
 
-std::string describe(const Comparison& c, const Tolerance& t) {
-  if (!c.same_size) return "the image has the wrong size";
-  char text[256];
-  std::snprintf(text, sizeof text, "%ld pixels (%.3f%%) differ by more than %d/255 (allowed %.3f%%); max error %d/255",
-                c.failing_pixels, 100 * c.failing_fraction, t.channel_threshold, 100 * t.max_failing_fraction,
-                c.max_error);
-  return text;
-}
-
 void writeImages(SceneGrade& g, const Image& actual, const Image* expected, const fs::path& report_dir) {
   const fs::path base = report_dir / g.entry.exercise / g.entry.name;
   g.files["actual"] = base.string() + ".actual.png";
@@ -63,6 +54,22 @@ void writeImages(SceneGrade& g, const Image& actual, const Image* expected, cons
   writeImage(g.files["expected"], *expected);
   g.files["difference"] = base.string() + ".difference.png";
   writeImage(g.files["difference"], differenceImage(actual, *expected));
+  g.files["heatmap"] = base.string() + ".heatmap.png";
+  writeImage(g.files["heatmap"], heatmapImage(g.comparison));
+}
+
+// The comparison's verdict and credit, with what the numbers alone miss: a
+// render that only passes because the 8-bit framebuffer hid NaN or negative
+// values is a warning, not a clean pass.
+void score(SceneGrade& g) {
+  const Comparison& c = g.comparison;
+  g.status = c.verdict == Verdict::Pass ? Status::Pass : c.verdict == Verdict::Warn ? Status::Warn : Status::Fail;
+  g.message = c.reason;
+  g.points = c.credit * g.max_points;
+  if (g.status == Status::Pass && g.numeric.any()) {
+    g.status = Status::Warn;
+    g.message = "accepted, but your output held NaN, infinite or negative values (listed below)";
+  }
 }
 
 }  // namespace
@@ -101,9 +108,7 @@ GradeRun grade(const GradeOptions& options) {
       } else {
         expected = readImage(g.entry.reference);
         g.comparison = compareImages(r.render.image, *expected, g.tolerance);
-        g.status = g.comparison.passed ? Status::Pass : Status::Fail;
-        g.message = describe(g.comparison, g.tolerance);
-        if (g.status == Status::Pass) g.points = g.max_points;
+        score(g);
       }
       if (!options.report_dir.empty()) writeImages(g, r.render.image, expected ? &*expected : nullptr, options.report_dir);
     }

@@ -137,24 +137,24 @@ int compareCommand(const Common& c, const std::string& actual_file, const std::s
   }
   const Image actual = readImage(actual_file), expected = readImage(expected_file);
   const Comparison r = compareImages(actual, expected, tolerance);
-  const double points = r.passed ? max_points : 0;
-  if (!r.same_size)
-    std::cout << "fail: the images differ in size (" << actual.width << "x" << actual.height << " vs "
-              << expected.width << "x" << expected.height << ")\n";
-  else
-    std::cout << (r.passed ? "pass" : "fail") << ": " << r.failing_pixels << " pixels (" << 100 * r.failing_fraction
-              << "%) differ by more than " << tolerance.channel_threshold << "/255 (allowed "
-              << 100 * tolerance.max_failing_fraction << "%); max error " << r.max_error << "/255, RMSE " << r.rmse
-              << "/255; " << points << "/" << max_points << " points\n";
-  for (const auto& p : r.worst)
-    std::cout << "  (" << p.x << ", " << p.y << ") error " << p.error << "/255\n";
-  if (!json.empty())
-    writeFileAtomically(json, nlohmann::json{{"passed", r.passed}, {"same_size", r.same_size},
-                                             {"max_error", r.max_error}, {"rmse", r.rmse},
-                                             {"failing_pixels", r.failing_pixels},
-                                             {"failing_fraction", r.failing_fraction}, {"points", points},
-                                             {"max_points", max_points}}
-                                      .dump(2) + "\n");
+  const double points = r.credit * max_points;
+  std::cout << toString(r.verdict) << ": " << r.reason << "\n";
+  if (r.same_size) {
+    std::cout << "  max error " << r.max_error << "/255, mean " << r.mean_error << "/255, RMSE " << r.rmse
+              << "/255, PSNR " << r.psnr << " dB; after +-" << tolerance.position_tolerance << " px: max "
+              << r.matched_max_error << "/255, RMSE " << r.matched_rmse << "/255, failing " << 100 * r.failing_fraction
+              << "% (a single-colour image would fail " << 100 * r.constant_image_fraction << "%)\n";
+    for (const auto& p : r.worst)
+      std::cout << "  (" << p.x << ", " << p.y << ") error " << p.error << "/255 (in place " << p.raw_error << ")\n";
+  }
+  std::cout << points << "/" << max_points << " points\n";
+  if (!json.empty()) {
+    nlohmann::json record = comparisonJson(r);
+    record["tolerance"] = toleranceJson(tolerance);
+    record["points"] = points;
+    record["max_points"] = max_points;
+    writeFileAtomically(json, record.dump(2) + "\n");
+  }
   return r.passed ? 0 : 1;
 }
 

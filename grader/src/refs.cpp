@@ -61,7 +61,8 @@ int checkReferences(const RefsOptions& options, std::ostream& out) {
     const bool same_renderer = made_by == stamp(w.render.gl);
     // Bit-exact against the renderer that made it; another renderer (another
     // Mesa, a GPU driver) may round differently, within the scene's tolerance.
-    const Tolerance tolerance = same_renderer ? Tolerance{0, 0.0} : scene.grading.tolerance;
+    Tolerance tolerance = scene.grading.tolerance;
+    if (same_renderer) tolerance.channel_threshold = 0, tolerance.position_tolerance = 0, tolerance.max_failing_fraction = 0;
     const Comparison c = compareImages(w.render.image, readImage(e.reference), tolerance);
     if (!c.passed) {
       out << e.id() << ": FAIL: the solutions no longer reproduce " << e.reference.string() << " (max error "

@@ -3,6 +3,7 @@
 #include "shadelab/atomic_file.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace shadelab::grader {
@@ -20,7 +21,29 @@ std::string pad(std::string s, std::size_t width) {
 }
 
 nlohmann::json colorJson(const Color4& c) { return {c.r, c.g, c.b, c.a}; }
+
+// JSON has no infinity: an exact match's PSNR is written as null.
+nlohmann::json finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 }  // namespace
+
+nlohmann::json comparisonJson(const Comparison& c) {
+  nlohmann::json worst = nlohmann::json::array();
+  for (const auto& p : c.worst)
+    worst.push_back({{"x", p.x}, {"y", p.y}, {"error", p.error}, {"in_place_error", p.raw_error},
+                     {"actual", colorJson(p.actual)}, {"expected", colorJson(p.expected)}});
+  return {{"verdict", toString(c.verdict)}, {"passed", c.passed}, {"credit", c.credit}, {"reason", c.reason},
+          {"same_size", c.same_size}, {"max_error", c.max_error}, {"mean_error", c.mean_error}, {"rmse", c.rmse},
+          {"psnr", finite(c.psnr)}, {"matched_max_error", c.matched_max_error}, {"matched_rmse", c.matched_rmse},
+          {"failing_pixels", c.failing_pixels}, {"failing_fraction", c.failing_fraction},
+          {"unmatched_in_place", c.unmatched_in_place}, {"constant_image_fraction", c.constant_image_fraction},
+          {"zero_credit_at", c.zero_credit_at}, {"worst_pixels", worst}};
+}
+
+nlohmann::json toleranceJson(const Tolerance& t) {
+  return {{"channel_threshold", t.channel_threshold}, {"position_tolerance", t.position_tolerance},
+          {"max_failing_fraction", t.max_failing_fraction}, {"max_rmse", t.max_rmse},
+          {"zero_credit_fraction", t.zero_credit_fraction}, {"why", t.why}};
+}
 
 void printTable(const GradeRun& run, std::ostream& out) {
   std::size_t id_width = 5;
@@ -28,10 +51,10 @@ void printTable(const GradeRun& run, std::ostream& out) {
   out << pad("scene", id_width) << "  " << pad("status", 16) << pad("points", 12) << pad("max err", 9)
       << pad("failing", 10) << "render ms\n";
   for (const auto& s : run.scenes) {
-    const bool compared = s.status == Status::Pass || s.status == Status::Fail;
+    const bool compared = s.status == Status::Pass || s.status == Status::Warn || s.status == Status::Fail;
     out << pad(s.entry.id(), id_width) << "  " << pad(toString(s.status), 16)
         << pad(fixed(s.points, 1) + "/" + fixed(s.max_points, 1), 12)
-        << pad(compared ? std::to_string(s.comparison.max_error) + "/255" : "-", 9)
+        << pad(compared ? std::to_string(s.comparison.matched_max_error) + "/255" : "-", 9)
         << pad(compared ? fixed(100 * s.comparison.failing_fraction, 2) + "%" : "-", 10)
         << (s.status == Status::NotImplemented ? std::string("-") : fixed(s.render_ms, 1)) << "\n";
     if (s.status != Status::Pass) out << "    " << s.message << "\n";
@@ -53,10 +76,6 @@ void printTable(const GradeRun& run, std::ostream& out) {
 nlohmann::json toJson(const GradeRun& run) {
   nlohmann::json scenes = nlohmann::json::array();
   for (const auto& s : run.scenes) {
-    nlohmann::json worst = nlohmann::json::array();
-    for (const auto& p : s.comparison.worst)
-      worst.push_back({{"x", p.x}, {"y", p.y}, {"error", p.error}, {"actual", colorJson(p.actual)},
-                       {"expected", colorJson(p.expected)}});
     nlohmann::json files = nlohmann::json::object();
     for (const auto& [kind, path] : s.files) files[kind] = path.string();
     scenes.push_back({
@@ -64,12 +83,8 @@ nlohmann::json toJson(const GradeRun& run) {
         {"file", s.entry.file.string()}, {"visibility", s.entry.visibility == Visibility::Public ? "public" : "hidden"},
         {"functions", s.functions}, {"status", toString(s.status)}, {"message", s.message},
         {"points", s.points}, {"max_points", s.max_points}, {"render_ms", s.render_ms},
-        {"tolerance", {{"channel_threshold", s.tolerance.channel_threshold},
-                       {"max_failing_fraction", s.tolerance.max_failing_fraction}}},
-        {"metrics", {{"max_error", s.comparison.max_error}, {"rmse", s.comparison.rmse},
-                     {"failing_pixels", s.comparison.failing_pixels},
-                     {"failing_fraction", s.comparison.failing_fraction}}},
-        {"worst_pixels", worst}, {"gl_errors", s.gl_errors}, {"files", files},
+        {"tolerance", toleranceJson(s.tolerance)}, {"metrics", comparisonJson(s.comparison)},
+        {"gl_errors", s.gl_errors}, {"files", files},
         {"numeric", {{"nan", s.numeric.nan}, {"inf", s.numeric.inf}, {"negative", s.numeric.negative},
                      {"first_pixel", {s.numeric.first_x, s.numeric.first_y}}}},
         {"renderer", {{"backend", s.gl.backend}, {"version", s.gl.version}, {"renderer", s.gl.renderer},

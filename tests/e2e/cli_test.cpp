@@ -1,5 +1,6 @@
 // End to end: the shadelab CLI as a student, an instructor and CI run it.
 #include "cli_support.h"
+#include "shadelab/image.h"
 
 #include <map>
 
@@ -156,4 +157,40 @@ TEST(Cli, CompareGivesTheVerdictAndExitCode) {
   EXPECT_EQ(run.exit_code, 1) << run.output;
   EXPECT_NE(run.output.find("fail"), std::string::npos) << run.output;
   EXPECT_EQ(runShadelab("compare /no/such.png " + same).exit_code, 2);
+}
+
+// The three cases through the command line: a blank image, a constant
+// image of the reference's mean colour and a one-pixel shift of the reference.
+TEST(Cli, CompareScoresBlankAndConstantZeroAndAOnePixelShiftFull) {
+  const std::string scene = "02_lighting/lecture_example_phong";
+  const fs::path reference_file = fs::path(SHADELAB_SOURCE_ROOT) / "exercises/02_lighting/refs/lecture_example_phong.png";
+  const shadelab::Image expected = shadelab::readImage(reference_file);
+  const fs::path dir = tempDir("compare-cases");
+
+  double mean[4] = {0, 0, 0, 0};
+  for (std::size_t i = 0; i < expected.pixels.size(); ++i) mean[i % 4] += expected.pixels[i];
+  const double n = double(expected.width) * expected.height;
+  shadelab::Image shifted = expected;
+  for (int y = 0; y < expected.height; ++y)
+    for (int x = 1; x < expected.width; ++x) shifted.set(x, y, expected.color(x - 1, y));
+
+  const std::map<std::string, shadelab::Image> cases = {
+      {"blank", shadelab::Image(expected.width, expected.height, {0, 0, 0, 1})},
+      {"constant", shadelab::Image(expected.width, expected.height,
+                                   {float(mean[0] / n), float(mean[1] / n), float(mean[2] / n), float(mean[3] / n)})},
+      {"shifted", shifted}};
+  for (const auto& [name, image] : cases) {
+    const fs::path file = dir / (name + ".png"), json = dir / (name + ".json");
+    shadelab::writeImage(file, image);
+    const CommandResult run =
+        runShadelab("compare " + file.string() + " " + reference_file.string() + " --scene " + scene + " --json " + json.string());
+    const nlohmann::json result = readJson(json);
+    if (name == "shifted") {
+      EXPECT_EQ(run.exit_code, 0) << run.output;
+      EXPECT_EQ(result["points"], result["max_points"]) << name << ": " << run.output;
+    } else {
+      EXPECT_EQ(run.exit_code, 1) << run.output;
+      EXPECT_EQ(result["points"], 0) << name << ": " << run.output;
+    }
+  }
 }

@@ -619,6 +619,56 @@ TEST_F(SceneLoader, RejectsBadGrading) {
               {"max_failing_fraction", "[0, 1]"});
   expectError(R"({"grading": {"tolerance": {"threshold": 2}}})", 1, 28,
               {"unknown key \"threshold\"", "grading.tolerance"});
+  expectError(R"({"grading": {"tolerance": {"position_tolerance": 5}}})", 1, 50, {"position_tolerance", "[0, 4]"});
+  expectError(R"({"grading": {"tolerance": {"max_rmse": 0}}})", 1, 40, {"max_rmse", "(0, 255]"});
+  expectError(R"({"grading": {"tolerance": {"max_failing_fraction": 0.2}}})", 1, 27,
+              {"zero_credit_fraction", "at least max_failing_fraction"});
+  expectError(R"({"grading": {"tolerance": {"why": 3}}})", 1, 35, {"grading.tolerance.why"});
+}
+
+// exercises/NN_name/grading.json holds an exercise's defaults; held-out scenes
+// in solutions/NN_name/scenes/ take the same file; a scene overrides field by field.
+TEST_F(SceneLoader, GradingDefaultsComeFromTheExercisesFileAndScenesOverrideThem) {
+  const fs::path root = root_ / "repo";
+  fs::create_directories(root / "exercises/01_color/scenes");
+  fs::create_directories(root / "solutions/01_color/scenes");
+  std::ofstream(root / "exercises/01_color/grading.json")
+      << R"({"about": "x", "grading": {"points": 3, "tolerance": {"channel_threshold": 4, "max_rmse": 5}}})";
+  std::ofstream(root / "exercises/01_color/scenes/a.json") << R"({"grading": {"tolerance": {"max_rmse": 6, "why": "w"}}})";
+  std::ofstream(root / "solutions/01_color/scenes/b.json") << R"({"grading": {"visibility": "hidden"}})";
+  const Scene a = loadScene(root / "exercises/01_color/scenes/a.json");
+  EXPECT_EQ(a.grading.points, 3);
+  EXPECT_EQ(a.grading.tolerance.channel_threshold, 4);
+  EXPECT_EQ(a.grading.tolerance.max_rmse, 6);
+  EXPECT_EQ(a.grading.tolerance.why, "w");
+  const Scene b = loadScene(root / "solutions/01_color/scenes/b.json");
+  EXPECT_EQ(b.grading.tolerance.channel_threshold, 4) << "held-out scenes use the exercise's defaults too";
+  EXPECT_EQ(b.grading.tolerance.max_rmse, 5);
+}
+
+TEST_F(SceneLoader, BadGradingDefaultsFileIsALocatedError) {
+  const fs::path root = root_ / "repo";
+  fs::create_directories(root / "exercises/01_color/scenes");
+  std::ofstream(root / "exercises/01_color/grading.json") << "{\"grading\": {\"visibility\": \"hidden\"}}";
+  std::ofstream(root / "exercises/01_color/scenes/a.json") << "{}";
+  try {
+    loadScene(root / "exercises/01_color/scenes/a.json");
+    ADD_FAILURE() << "a defaults file cannot set visibility";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("grading.json:1:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("visibility"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RepositoryGradingDefaults, EveryExerciseHasOneThatLoads) {
+  for (const auto& dir : fs::directory_iterator(fs::path(SHADELAB_SOURCE_ROOT) / "exercises")) {
+    if (!dir.is_directory()) continue;
+    const fs::path file = dir.path() / "grading.json";
+    ASSERT_TRUE(fs::exists(file)) << file;
+    const Grading g = loadGradingDefaults(file);
+    EXPECT_GT(g.points, 0) << file;
+    EXPECT_GT(g.tolerance.max_rmse, 0) << file;
+  }
 }
 
 TEST_F(SceneLoader, PositionsCountEscapesAndNonAsciiText) {

@@ -89,9 +89,16 @@ struct Object {
   bool sphere_mapping = false;  // phong pipeline: (s,t) per pixel from the student's sphereMapping (EX3.9)
 };
 
+// How close a render must be to its reference (docs/grading.md). Each
+// exercise's defaults live in exercises/NN_name/grading.json; a scene's
+// "grading.tolerance" overrides them field by field.
 struct Tolerance {
-  int channel_threshold = 1;      // max |actual - expected| per channel, in 8-bit steps
-  double max_failing_fraction = 0;  // share of pixels allowed above the threshold
+  int channel_threshold = 1;           // max |actual - expected| per channel, in 8-bit steps
+  int position_tolerance = 1;          // px: a pixel also matches one within +-N px, in both images (dEQP)
+  double max_failing_fraction = 0;     // share of pixels allowed above the threshold
+  double max_rmse = 3;                 // bound on the matched RMSE, 8-bit steps: a blank image cannot pass
+  double zero_credit_fraction = 0.05;  // partial credit falls linearly to 0 at this failing share
+  std::string why;                     // why this scene departs from its exercise's defaults
 };
 
 struct Grading {
@@ -138,5 +145,10 @@ class SceneError : public std::runtime_error {
 // Loads and validates one scene file. `exercise` defaults to the name of the
 // folder above scenes/. Throws SceneError.
 Scene loadScene(const std::filesystem::path& file);
+
+// An exercise's grading defaults (exercises/NN_name/grading.json) for a scene
+// file, public or held-out; the file may be absent (then the built-in ones).
+std::filesystem::path gradingDefaultsFile(const std::filesystem::path& scene_file);
+Grading loadGradingDefaults(const std::filesystem::path& file);
 
 }  // namespace shadelab

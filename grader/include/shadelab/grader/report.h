@@ -10,6 +10,9 @@
 
 namespace shadelab::grader {
 
+nlohmann::json comparisonJson(const Comparison& comparison);
+nlohmann::json toleranceJson(const Tolerance& tolerance);
+
 void printTable(const GradeRun& run, std::ostream& out);
 nlohmann::json toJson(const GradeRun& run);
 // Atomic: the file is complete or absent.
