@@ -26,6 +26,7 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/solutions/CMakeLists.txt")
   add_subdirectory(solutions)
 endif()
 add_subdirectory(grader)
+add_subdirectory(viewer)
 
 if(SHADELAB_BUILD_BENCHMARKS)
   add_subdirectory(bench)
