@@ -5,8 +5,20 @@ set(SHADELAB_SOLUTION_SOURCES
   03_texture/texture.cpp)
 shadelab_add_implementation(shadelab_solutions ${SHADELAB_SOLUTION_SOURCES})
 
-# One module per known mistake (mistakes.h): the reference with that one bug.
-foreach(mistake IN ITEMS NoNlGate ReflectSignFlipped NormalMatrixNotInverse)
+# One module per known mistake: the reference with that one bug (mistakes.h).
+# The names come from mistakes.json, the catalogue the grader reads, so the two
+# cannot drift apart; the e2e test checks that mistakes.h's list matches it.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/mistakes.json")
+file(READ "${CMAKE_CURRENT_SOURCE_DIR}/mistakes.json" _mistakes_json)
+string(JSON _mistake_count ERROR_VARIABLE _mistakes_error LENGTH "${_mistakes_json}")
+if(_mistakes_error)
+  message(FATAL_ERROR "solutions/mistakes.json: ${_mistakes_error}")
+endif()
+add_custom_target(shadelab_mistakes)  # every mistake module, for the tests
+math(EXPR _last "${_mistake_count} - 1")
+foreach(_index RANGE ${_last})
+  string(JSON mistake MEMBER "${_mistakes_json}" ${_index})
   shadelab_add_implementation(shadelab_mistake_${mistake} ${SHADELAB_SOLUTION_SOURCES})
   target_compile_definitions(shadelab_mistake_${mistake} PRIVATE SHADELAB_MISTAKE=${mistake})
+  add_dependencies(shadelab_mistakes shadelab_mistake_${mistake})
 endforeach()

@@ -77,6 +77,7 @@ if(TARGET shadelab_solutions)
     LIBS shadelab::framework)
   add_dependencies(mistakes_tests shadelab
     shadelab_mistake_NoNlGate shadelab_mistake_ReflectSignFlipped shadelab_mistake_NormalMatrixNotInverse)
+  add_dependencies(mistakes_tests shadelab_mistakes)  # every module solutions/mistakes.json names
 endif()
 
 shadelab_add_test(oracle_tests

@@ -2,6 +2,8 @@
 #include "shadelab/api/ex01_color.h"
 #include "../gl_primitive.h"
 
+#include "../mistakes.h"
+
 #include <GL/gl.h>
 
 #include <cmath>
@@ -51,6 +53,7 @@ std::uint8_t floatToUnorm8(float c) {
 float unorm8ToFloat(std::uint8_t b) { return static_cast<float>(b) / 255.0f; }
 
 int provokingVertex(PrimitiveKind kind, int vertexCount) {
+  if (mistake(Mistake::WrongProvokingVertex)) return 0;  // "the first vertex", as the lecture simplifies
   return kind == PrimitiveKind::Polygon ? 0 : vertexCount - 1;
 }
 

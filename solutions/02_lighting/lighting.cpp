@@ -39,7 +39,7 @@ float phongSpecular(const Vec3& n, const Vec3& l, const Vec3& v, float shininess
 
 float blinnSpecular(const Vec3& n, const Vec3& l, const Vec3& v, float shininess) {
   if (!(glm::dot(n, l) > 0.0f) && !mistake(Mistake::NoNlGate)) return 0.0f;
-  const Vec3 h = safeNormalize(l + v);
+  const Vec3 h = mistake(Mistake::UnnormalizedHalfVector) ? l + v : safeNormalize(l + v);
   return power(std::max(glm::dot(n, h), 0.0f), shininess);
 }
 
@@ -48,7 +48,9 @@ float distanceAttenuation(float d, float k0, float k1, float k2) { return 1.0f /
 float spotlightFactor(const Vec3& light_to_point, const Vec3& spot_direction, float exponent, float cutoff_degrees) {
   if (cutoff_degrees == 180.0f) return 1.0f;
   const float c = glm::dot(light_to_point, safeNormalize(spot_direction));
-  if (!(c >= std::cos(cutoff_degrees * kPi / 180.0f))) return 0.0f;
+  const float cutoff_radians =
+      mistake(Mistake::SpotCutoffDegreesAsRadians) ? cutoff_degrees : cutoff_degrees * kPi / 180.0f;
+  if (!(c >= std::cos(cutoff_radians))) return 0.0f;
   return power(std::max(c, 0.0f), exponent);
 }
 
@@ -57,7 +59,10 @@ Color4 shade(const SurfacePoint& point, const Material& m, const std::vector<Lig
   Vec3 n = safeNormalize(point.normal);
   if (model.two_side && !point.front_facing) n = -n;
   const Vec3 v = model.local_viewer ? safeNormalize(-point.position) : Vec3(0, 0, 1);
-  Vec3 c = Vec3(m.emission) + Vec3(m.ambient) * Vec3(model.ambient);
+  const Vec3 scene_color = Vec3(m.emission) + Vec3(m.ambient) * Vec3(model.ambient);
+  Vec3 c = scene_color;
+  // c = (m_e + m_a s_a + sum ...) f(d): the scene color inside the first light's attenuation x spot
+  if (mistake(Mistake::AttenuationOnEmission) && !lights.empty()) c = Vec3(0.0f);
   for (const Light& light : lights) {
     Vec3 l;
     float factor = 1.0f;  // attenuation x spot
@@ -72,10 +77,12 @@ Color4 shade(const SurfacePoint& point, const Material& m, const std::vector<Lig
                spotlightFactor(-l, light.spot_direction, light.spot_exponent, light.spot_cutoff);
     }
     const float diffuse = lambert(n, l);
-    const float spec = specular == SpecularModel::Blinn ? blinnSpecular(n, l, v, m.shininess)
-                                                        : phongSpecular(n, l, v, m.shininess);
-    c += factor * (Vec3(m.ambient) * Vec3(light.ambient) + diffuse * Vec3(m.diffuse) * Vec3(light.diffuse) +
-                   spec * Vec3(m.specular) * Vec3(light.specular));
+    const bool blinn = (specular == SpecularModel::Blinn) != mistake(Mistake::PhongBlinnSwapped);
+    const float spec = blinn ? blinnSpecular(n, l, v, m.shininess) : phongSpecular(n, l, v, m.shininess);
+    Vec3 terms = Vec3(m.ambient) * Vec3(light.ambient) + diffuse * Vec3(m.diffuse) * Vec3(light.diffuse) +
+                 spec * Vec3(m.specular) * Vec3(light.specular);
+    if (mistake(Mistake::AttenuationOnEmission) && &light == &lights.front()) terms += scene_color;
+    c += factor * terms;
   }
   c = glm::clamp(c, Vec3(0.0f), Vec3(1.0f));
   return {c, std::clamp(m.diffuse.a, 0.0f, 1.0f)};
@@ -106,7 +113,7 @@ Mat3 normalMatrix(const Mat4& modelview) {
 void enableLighting(int light_count) {
   glEnable(GL_LIGHTING);
   for (int i = 0; i < light_count; ++i) glEnable(GL_LIGHT0 + i);
-  glEnable(GL_NORMALIZE);
+  if (!mistake(Mistake::NormalizeNotEnabled)) glEnable(GL_NORMALIZE);
 }
 
 void setLightModel(const LightModel& model) {

@@ -2,12 +2,15 @@
 #include "shadelab/api/ex03_texture.h"
 #include "../gl_primitive.h"
 
+#include "../mistakes.h"
+
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
 #include <GL/glext.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 namespace shadelab::ex03 {
 
@@ -63,7 +66,10 @@ GLint glMinFilter(Filter min, MipFilter mip) {
 int wrapIndex(long long i, int size, WrapMode mode) {
   const long long n = size;
   switch (mode) {
-    case WrapMode::Repeat: return static_cast<int>(((i % n) + n) % n);
+    case WrapMode::Repeat:
+      // i % n keeps the sign of i in C++; abs() "fixes" it, mirroring -1 to 1 instead of n - 1
+      if (mistake(Mistake::RepeatWrongForNegative)) return static_cast<int>(std::llabs(i % n));
+      return static_cast<int>(((i % n) + n) % n);
     case WrapMode::ClampToEdge: return static_cast<int>(std::clamp(i, 0LL, n - 1));
     case WrapMode::MirroredRepeat: {
       const long long m = ((i % (2 * n)) + 2 * n) % (2 * n);
@@ -75,12 +81,14 @@ int wrapIndex(long long i, int size, WrapMode mode) {
 }
 
 Color4 sampleNearest(const Texture& t, const Vec2& st, WrapMode ws, WrapMode wt, const Color4& border) {
-  return fetch(t, floorIndex(finiteOrZero(st.x) * t.width, t.width),
-               floorIndex(finiteOrZero(st.y) * t.height, t.height), ws, wt, border);
+  const double shift = mistake(Mistake::NearestHalfTexelOff) ? 0.5 : 0.0;  // round(s W) instead of floor
+  return fetch(t, floorIndex(finiteOrZero(st.x) * t.width + shift, t.width),
+               floorIndex(finiteOrZero(st.y) * t.height + shift, t.height), ws, wt, border);
 }
 
 Color4 sampleBilinear(const Texture& t, const Vec2& st, WrapMode ws, WrapMode wt, const Color4& border) {
-  const double u = finiteOrZero(st.x) * t.width - 0.5, v = finiteOrZero(st.y) * t.height - 0.5;
+  const double half = mistake(Mistake::BilinearNoHalfTexel) ? 0.0 : 0.5;
+  const double u = finiteOrZero(st.x) * t.width - half, v = finiteOrZero(st.y) * t.height - half;
   const long long i0 = floorIndex(u, t.width), j0 = floorIndex(v, t.height);
   const float a = static_cast<float>(u - std::floor(u)), b = static_cast<float>(v - std::floor(v));
   const Color4 t00 = fetch(t, i0, j0, ws, wt, border), t10 = fetch(t, i0 + 1, j0, ws, wt, border);
@@ -112,7 +120,10 @@ float levelOfDetail(const Vec2& dx, const Vec2& dy, int width, int height) {
   return std::log2(std::max(rx, ry));
 }
 
-Color4 sampleTexture(const std::vector<Texture>& levels, const SamplerState& s, const Vec2& st, float lambda) {
+Color4 sampleTexture(const std::vector<Texture>& levels, const SamplerState& s, const Vec2& given,
+                     float lambda) {
+  // t flipped "because images start at the top"; but row 0 of a GL texture is already t = 0
+  const Vec2 st = mistake(Mistake::FlippedV) ? Vec2(given.x, 1.0f - given.y) : given;
   if (!(lambda > 0.0f)) return sampleWith(s.mag, levels[0], st, s);
   const int last = static_cast<int>(levels.size()) - 1;
   switch (s.mip) {

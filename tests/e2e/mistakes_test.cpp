@@ -1,17 +1,21 @@
 // A reference solution with one deliberate bug (solutions/mistakes.h) must fail
 // the scenes that bug affects and pass every other one.
+#include "../../solutions/mistakes.h"
 #include "cli_support.h"
 #include "shadelab/scene.h"
 
+#include <algorithm>
 #include <functional>
+#include <regex>
 #include <set>
+#include <vector>
 
 using namespace e2e;
 
 namespace {
 
 struct Graded {
-  std::set<std::string> failing, passing;
+  std::set<std::string> failing, passing, failing_public;
   std::map<std::string, shadelab::Scene> scenes;
 };
 
@@ -24,24 +28,54 @@ Graded gradeMistake(const std::string& mistake) {
   const nlohmann::json report = readJson(json);
   for (const auto& s : report["scenes"]) {
     const std::string id = s["id"];
+    // A warning is a difference too: it counts as "affected", but only "fail" catches the mistake.
+    EXPECT_TRUE(s["status"] == "pass" || s["status"] == "warn" || s["status"] == "fail")
+        << id << ": " << s["status"] << " " << s["message"];
+    const shadelab::Scene& scene =
+        g.scenes.emplace(id, shadelab::loadScene(s["file"].get<std::string>())).first->second;
     (s["status"] == "pass" ? g.passing : g.failing).insert(id);
-    EXPECT_TRUE(s["status"] == "pass" || s["status"] == "fail") << id << ": " << s["status"] << " " << s["message"];
-    g.scenes.emplace(id, shadelab::loadScene(s["file"].get<std::string>()));
+    if (s["status"] == "fail" && scene.grading.visibility == shadelab::Visibility::Public)
+      g.failing_public.insert(id);
   }
   return g;
 }
 
-// Every failing scene must be one the bug can affect, and at least one must fail.
+// Every scene that differs must be one the bug can affect, and at least one
+// public scene must fail, so a student sees the mistake without held-out scenes.
 void expectFailsExactlyWhere(const std::string& mistake, const std::function<bool(const shadelab::Scene&)>& affected) {
   if (!haveSolutions()) GTEST_SKIP() << "no solutions/ (student kit)";
   const Graded g = gradeMistake(mistake);
-  EXPECT_FALSE(g.failing.empty()) << mistake << " fails no scene: no scene catches it";
+  EXPECT_FALSE(g.failing_public.empty()) << mistake << " fails no public scene: no public scene catches it";
   EXPECT_FALSE(g.passing.empty()) << mistake << " passes no scene";
   for (const auto& id : g.failing)
     EXPECT_TRUE(affected(g.scenes.at(id))) << mistake << " fails " << id << ", which it should not affect";
 }
 
+bool any(const shadelab::Scene& s, const std::function<bool(const shadelab::Object&)>& f) {
+  return std::any_of(s.objects.begin(), s.objects.end(), f);
+}
+bool anyLight(const shadelab::Scene& s, const std::function<bool(const shadelab::Light&)>& f) {
+  return std::any_of(s.lights.begin(), s.lights.end(), f);
+}
+bool nonZero(const shadelab::Color4& c) { return c.r != 0 || c.g != 0 || c.b != 0; }
+bool positional(const shadelab::Light& l) { return l.position.w != 0; }
+bool isSpot(const shadelab::Light& l) { return positional(l) && l.spot_cutoff != 180; }
+bool attenuated(const shadelab::Light& l) {
+  return positional(l) &&
+         (l.constant_attenuation != 1 || l.linear_attenuation != 0 || l.quadratic_attenuation != 0 || isSpot(l));
+}
+
 bool shadesInCpp(const shadelab::Scene& s) { return s.lighting && s.pipeline != shadelab::Pipeline::Gl; }
+bool hasSpecular(const shadelab::Scene& s) {
+  return any(s, [](const auto& o) { return nonZero(o.material.specular); }) &&
+         anyLight(s, [](const auto& l) { return nonZero(l.specular); });
+}
+bool uniform(const shadelab::Vec3& k) { return k.x == k.y && k.y == k.z; }
+
+// The per-pixel pipeline samples the object's texture with the student's EX3.x functions.
+bool samplesInCpp(const shadelab::Scene& s, const std::function<bool(const shadelab::SamplerState&)>& f) {
+  return s.pipeline == shadelab::Pipeline::Phong && any(s, [&](const auto& o) { return o.texture && f(o.texture->sampler); });
+}
 
 }  // namespace
 
@@ -57,9 +91,123 @@ TEST(Mistakes, ReflectSignFlippedFailsOnlyPhongModelScenes) {
 
 TEST(Mistakes, NormalMatrixNotInverseFailsOnlyNonUniformScales) {
   expectFailsExactlyWhere("NormalMatrixNotInverse", [](const shadelab::Scene& s) {
-    return shadesInCpp(s) && std::any_of(s.objects.begin(), s.objects.end(), [](const shadelab::Object& o) {
-             const auto k = o.transform.scale;
-             return k.x != k.y || k.y != k.z;
+    return shadesInCpp(s) && any(s, [](const auto& o) { return !uniform(o.transform.scale); });
+  });
+}
+
+TEST(Mistakes, PhongBlinnSwappedFailsOnlyCppSpecularScenes) {
+  expectFailsExactlyWhere("PhongBlinnSwapped", [](const shadelab::Scene& s) { return shadesInCpp(s) && hasSpecular(s); });
+}
+
+TEST(Mistakes, AttenuationOnEmissionFailsOnlyAttenuatedScenesWithASceneColor) {
+  expectFailsExactlyWhere("AttenuationOnEmission", [](const shadelab::Scene& s) {
+    const auto global = s.light_model.ambient;
+    return shadesInCpp(s) && !s.lights.empty() && attenuated(s.lights.front()) && any(s, [&](const auto& o) {
+             return nonZero(o.material.emission) || nonZero(o.material.ambient * global);
            });
   });
+}
+
+TEST(Mistakes, UnnormalizedHalfVectorFailsOnlyBlinnSpecularScenes) {
+  expectFailsExactlyWhere("UnnormalizedHalfVector", [](const shadelab::Scene& s) {
+    return shadesInCpp(s) && s.specular_model == shadelab::ex02::SpecularModel::Blinn && hasSpecular(s) &&
+           any(s, [](const auto& o) { return o.material.shininess != 0; });
+  });
+}
+
+TEST(Mistakes, SpotCutoffDegreesAsRadiansFailsOnlyCppSpotScenes) {
+  expectFailsExactlyWhere("SpotCutoffDegreesAsRadians",
+                          [](const shadelab::Scene& s) { return shadesInCpp(s) && anyLight(s, isSpot); });
+}
+
+TEST(Mistakes, NormalizeNotEnabledFailsOnlyScaledGlLitScenes) {
+  expectFailsExactlyWhere("NormalizeNotEnabled", [](const shadelab::Scene& s) {
+    return s.lighting && s.pipeline == shadelab::Pipeline::Gl && any(s, [](const shadelab::Object& o) {
+             const bool unit_normals = std::all_of(o.mesh.normals.begin(), o.mesh.normals.end(), [](const auto& n) {
+               return std::abs(glm::length(n) - 1.0f) < 1e-3f;
+             });
+             return o.transform.scale != shadelab::Vec3(1) || !unit_normals;
+           });
+  });
+}
+
+TEST(Mistakes, WrongProvokingVertexFailsOnlyFlatTrianglesAndQuadsInCpp) {
+  expectFailsExactlyWhere("WrongProvokingVertex", [](const shadelab::Scene& s) {
+    return s.pipeline == shadelab::Pipeline::Phong && !s.lighting &&
+           s.shade_model == shadelab::ex01::ShadeModel::Flat && any(s, [](const auto& o) {
+             return !o.texture && o.mesh.primitive != shadelab::PrimitiveKind::Polygon;
+           });
+  });
+}
+
+TEST(Mistakes, FlippedVFailsOnlyCppTexturedScenes) {
+  expectFailsExactlyWhere("FlippedV", [](const shadelab::Scene& s) {
+    return samplesInCpp(s, [](const auto&) { return true; });
+  });
+}
+
+TEST(Mistakes, NearestHalfTexelOffFailsOnlyCppNearestScenes) {
+  expectFailsExactlyWhere("NearestHalfTexelOff", [](const shadelab::Scene& s) {
+    return samplesInCpp(s, [](const auto& t) {
+      return t.mag == shadelab::Filter::Nearest || t.min == shadelab::Filter::Nearest;
+    });
+  });
+}
+
+TEST(Mistakes, BilinearNoHalfTexelFailsOnlyCppLinearScenes) {
+  expectFailsExactlyWhere("BilinearNoHalfTexel", [](const shadelab::Scene& s) {
+    const bool cube_background = s.pipeline == shadelab::Pipeline::Phong && s.background_cube_map;
+    return cube_background || samplesInCpp(s, [](const auto& t) {
+             return t.mag == shadelab::Filter::Linear || t.min == shadelab::Filter::Linear;
+           });
+  });
+}
+
+TEST(Mistakes, RepeatWrongForNegativeFailsOnlyCppRepeatScenes) {
+  expectFailsExactlyWhere("RepeatWrongForNegative", [](const shadelab::Scene& s) {
+    return samplesInCpp(s, [](const auto& t) {
+      return t.wrap_s == shadelab::WrapMode::Repeat || t.wrap_t == shadelab::WrapMode::Repeat;
+    });
+  });
+}
+
+// One list: the enum in mistakes.h, the catalogue the grader reads
+// (solutions/mistakes.json, from which CMake builds the modules), the built
+// modules and the tests above name the same mistakes.
+TEST(Mistakes, CatalogueEnumModulesAndTestsAgree) {
+  if (!haveSolutions()) GTEST_SKIP() << "no solutions/ (student kit)";
+  std::vector<std::string> in_enum(std::begin(shadelab::kMistakeNames), std::end(shadelab::kMistakeNames));
+  std::ifstream in(fs::path(SHADELAB_SOURCE_ROOT) / "solutions" / "mistakes.json");
+  ASSERT_TRUE(in) << "solutions/mistakes.json is missing";
+  const auto catalogue = nlohmann::ordered_json::parse(in);
+  ASSERT_TRUE(catalogue.is_object());
+  std::vector<std::string> in_json;
+  const std::regex tag(R"(EX[1-3]\.[0-9]+)");
+  for (const auto& [name, entry] : catalogue.items()) {
+    in_json.push_back(name);
+    for (const char* field : {"summary", "hint"}) {
+      ASSERT_TRUE(entry.contains(field) && entry[field].is_string()) << name << " has no \"" << field << "\" string";
+      EXPECT_FALSE(entry[field].get<std::string>().empty()) << name << "." << field << " is empty";
+    }
+    EXPECT_TRUE(std::regex_search(entry["hint"].get<std::string>(), tag)) << name << "'s hint names no task tag (EXn.m)";
+    EXPECT_TRUE(fs::exists(moduleFile("shadelab_mistake_" + name))) << name << ": no module built";
+  }
+  EXPECT_EQ(in_enum, in_json) << "mistakes.h's SHADELAB_MISTAKES and mistakes.json list different names or orders";
+  EXPECT_GE(in_json.size(), 10u);
+
+  const std::set<std::string> names(in_json.begin(), in_json.end());
+  for (const auto& file : fs::directory_iterator(fs::path(SHADELAB_BUILD_DIR) / "modules")) {
+    const std::string stem = file.path().stem().string(), prefix = "shadelab_mistake_";
+    if (stem.rfind(prefix, 0) == 0 && file.path().extension() == ".so") {
+      EXPECT_TRUE(names.count(stem.substr(prefix.size()))) << file.path() << " is a module of no catalogued mistake";
+    }
+  }
+  std::set<std::string> tested;
+  const auto* suite = ::testing::UnitTest::GetInstance()->current_test_suite();
+  for (int i = 0; i < suite->total_test_count(); ++i) {
+    const std::string test = suite->GetTestInfo(i)->name();
+    for (const auto& name : names)
+      if (test.rfind(name + "Fails", 0) == 0) tested.insert(name);
+  }
+  for (const auto& name : names) EXPECT_TRUE(tested.count(name)) << name << " has no Mistakes." << name << "Fails... test";
 }
