@@ -67,6 +67,10 @@ int main(int argc, char** argv) {
                  "write a PNG of the window once it is idle (after --frames frames), then quit");
   app.add_option("--frames", o.frames, "frames to show once idle before the screenshot (default 2)")
       ->check(CLI::PositiveNumber);
+  app.add_option("--then-set", o.then_settings,
+                 "scripted: once idle, edit as the panel does and take the screenshot of the next frame")
+      ->expected(1)->take_all();
+  app.add_option("--screenshot-before", o.screenshot_before, "scripted: the screenshot just before --then-set");
   app.add_flag("--wait-build-ok", o.wait_build_ok, "count --frames only after a build that compiles");
   app.add_option("--timeout", o.timeout_seconds, "seconds a scripted run may take (default 120)")
       ->check(CLI::PositiveNumber);

@@ -68,7 +68,8 @@ std::string shellQuote(const std::string& text) {
 
 CommandOutput runCommand(const std::string& command) {
   CommandOutput result;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  // LC_ALL=C: plain ASCII quotes in the compiler's messages (the window's font has no others).
+  FILE* pipe = popen(("LC_ALL=C " + command + " 2>&1").c_str(), "r");
   if (pipe == nullptr) {
     result.output = "cannot run: " + command;
     return result;
@@ -257,14 +258,14 @@ BuildResult ModuleBuilder::buildNow() const {
   }
   std::vector<fs::path> object_files;
   bool ok = true;
-  const auto compile = [&](const fs::path& source, const std::string& name, bool student) {
-    const fs::path object = objects / (name + ".o");
+  const auto compile = [&](const fs::path& source, const fs::path& folder, const std::string& name, bool student) {
+    const fs::path object = folder / (name + ".o");
     object_files.push_back(object);
     const auto built = mtime(object);
     if (fs::exists(object, error) && built >= mtime(source) && (!student || built >= newest_header)) return;
     const fs::path shown = student ? source.lexically_relative(setup_.root) : source.filename();
     r.output += "compiling " + shown.string() + "\n";
-    const fs::path partial = objects / (name + ".o.tmp");
+    const fs::path partial = folder / (name + ".o." + std::to_string(getpid()) + ".tmp");
     const CommandOutput out =
         runCommand(common + " -c " + shellQuote(source.string()) + " -o " + shellQuote(partial.string()));
     r.output += out.output;
@@ -279,14 +280,20 @@ BuildResult ModuleBuilder::buildNow() const {
   for (const fs::path& source : sources) {
     std::string name = source.lexically_relative(setup_.root / "exercises").string();
     std::replace(name.begin(), name.end(), '/', '_');
-    compile(source, "student_" + name, true);
+    compile(source, objects, name, true);
   }
-  for (const fs::path& entry : setup_.entry_sources) compile(entry, "entry_" + entry.stem().string(), false);
+  // The framework's entry files do not change with the student's code: one set of
+  // objects per compiler command line, shared by every root.
+  fs::path entries = setup_.cache_dir.parent_path() / ("entries-" + std::to_string(std::hash<std::string>{}(common)));
+  fs::create_directories(entries, error);
+  if (error) entries = objects;
+  for (const fs::path& entry : setup_.entry_sources) compile(entry, entries, entry.stem().string(), false);
   if (!ok) {
     r.output += "\nthe build failed: fix the errors above and save; the viewer rebuilds on its own\n";
     return finish();
   }
-  std::string link = shellQuote(setup_.compiler) + " -shared -o " + shellQuote(setup_.module.string() + ".tmp");
+  const std::string partial_module = setup_.module.string() + "." + std::to_string(getpid()) + ".tmp";
+  std::string link = shellQuote(setup_.compiler) + " -shared -o " + shellQuote(partial_module);
   for (const fs::path& object : object_files) link += " " + shellQuote(object.string());
   const CommandOutput out = runCommand(link);
   r.output += out.output;
@@ -294,7 +301,7 @@ BuildResult ModuleBuilder::buildNow() const {
     r.output += "\nlinking the module failed\n";
     return finish();
   }
-  fs::rename(setup_.module.string() + ".tmp", setup_.module, error);
+  fs::rename(partial_module, setup_.module, error);
   if (error) {
     r.output += "cannot move the module into place: " + error.message() + "\n";
     return finish();

@@ -142,6 +142,8 @@ void forSelected(std::vector<T>& items, const Segment& segment, const Value& v, 
 
 }  // namespace
 
+void applyTo(Scene& scene, const std::string& assignment);
+
 const char* toString(Pipeline pipeline) {
   switch (pipeline) {
     case Pipeline::Gl: return "gl";
@@ -161,7 +163,13 @@ std::vector<Pipeline> allowedPipelines(const Scene& scene) {
   return out;
 }
 
-void applySetting(Scene& scene, const std::string& assignment) {
+void applySetting(Scene& target, const std::string& assignment) {
+  Scene scene = target;  // a refused setting changes nothing
+  applyTo(scene, assignment);
+  target = std::move(scene);
+}
+
+void applyTo(Scene& scene, const std::string& assignment) {
   const auto equals = assignment.find('=');
   if (equals == std::string::npos || equals == 0)
     throw SettingError("--set " + assignment + ": write key=value, e.g. material.shininess=20");

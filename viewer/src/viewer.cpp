@@ -211,6 +211,7 @@ class Viewer {
   std::deque<double> frame_ms_;
   std::vector<double> all_frame_ms_, all_render_ms_;
   double last_render_ms_ = 0;
+  int frames_after_edit_ = -1;  // frames drawn since a scripted --then-set edit
   std::string last_status_;
   Clock::time_point started_ = Clock::now();
 };
@@ -643,8 +644,10 @@ void Viewer::drawBuildError() {
   ImGui::PushStyleColor(ImGuiCol_TitleBgActive, ImVec4(0.65f, 0.12f, 0.12f, 1));
   ImGui::Begin("Build failed: your code does not compile", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                   ImGuiWindowFlags_HorizontalScrollbar | ImGuiWindowFlags_NoFocusOnAppearing);
-  ImGui::TextColored(kYellow, "Fix the first error and save: the viewer rebuilds and re-renders on its own.");
+                   ImGuiWindowFlags_NoFocusOnAppearing);
+  ImGui::PushStyleColor(ImGuiCol_Text, kYellow);
+  ImGui::TextWrapped("Fix the first error and save: the viewer rebuilds and re-renders on its own.");
+  ImGui::PopStyleColor();
   ImGui::TextColored(kGray, "%s", builder_ ? builder_->setup().describe().c_str() : "");
   ImGui::Separator();
   std::size_t start = 0;
@@ -657,7 +660,7 @@ void Viewer::drawBuildError() {
     const bool warning = line.find("warning") != std::string::npos;
     if (error) ImGui::PushStyleColor(ImGuiCol_Text, kRed);
     else if (warning) ImGui::PushStyleColor(ImGuiCol_Text, kYellow);
-    ImGui::TextUnformatted(line.c_str());
+    ImGui::TextWrapped("%s", line.c_str());
     if (error || warning) ImGui::PopStyleColor();
     start = end + 1;
   }
@@ -723,9 +726,12 @@ void Viewer::drawPanel() {
       ImGui::TextColored(kGreen, "PASS  %g/%g pt", s.edited.grading.points, s.edited.grading.points);
     else
       ImGui::TextColored(kRed, "FAIL  0/%g pt", s.edited.grading.points);
-    ImGui::Text("max error %g/255; %.3f%% of pixels over %d/255 (allowed %.3f%%)", double(comparison_->max_error),
-                100 * comparison_->failing_fraction, t.channel_threshold, 100 * t.max_failing_fraction);
-    ImGui::TextColored(kGray, "against the %s", expected_source_.c_str());
+    ImGui::TextWrapped("max error %g/255; %.3f%% of the pixels over %d/255 (allowed %.3f%%)",
+                       double(comparison_->max_error), 100 * comparison_->failing_fraction, t.channel_threshold,
+                       100 * t.max_failing_fraction);
+    ImGui::PushStyleColor(ImGuiCol_Text, kGray);
+    ImGui::TextWrapped("against the %s", expected_source_.c_str());
+    ImGui::PopStyleColor();
   } else if (dirty_expected_) {
     ImGui::TextColored(kGray, "score: updates when the camera stops");
   } else if (!expected_note_.empty()) {
@@ -945,6 +951,7 @@ nlohmann::json Viewer::status() const {
     build["ok"] = last_build_->ok;
     build["output"] = last_build_->output;
     build["seconds"] = last_build_->seconds;
+    build["module"] = last_build_->module.string();
   }
   if (builder_) build["how"] = builder_->setup().describe();
   out["build"] = build;
@@ -972,6 +979,7 @@ nlohmann::json Viewer::status() const {
                        {"width", s.loaded ? s.edited.width : 0},
                        {"height", s.loaded ? s.edited.height : 0}};
   out["message"] = message_;
+  if (frames_after_edit_ >= 0) out["frames_after_edit"] = frames_after_edit_;
   return out;
 }
 
@@ -1024,7 +1032,8 @@ int Viewer::run() {
               << "/shadelab_solutions.so); showing yours\n";
 
   const bool scripted = !o_.screenshot.empty() || o_.frames > 0;
-  const int frames_wanted = std::max(1, o_.frames > 0 ? o_.frames : 2);
+  int frames_wanted = std::max(1, o_.frames > 0 ? o_.frames : 2);
+  bool then_applied = false;
   const double timeout = o_.timeout_seconds > 0 ? o_.timeout_seconds : scripted ? 120 : 0;
   int settled_frames = 0;
   int exit_code = 0;
@@ -1041,6 +1050,7 @@ int Viewer::run() {
     }
     const bool rendered = dirty_actual_ || dirty_expected_;
     renderIfNeeded();
+    if (frames_after_edit_ >= 0) ++frames_after_edit_;
     uploadTextures();
 
     ImGui_ImplGlfw_NewFrame();
@@ -1059,8 +1069,24 @@ int Viewer::run() {
     bool done = false;
     if (scripted && settled()) {
       if (++settled_frames >= frames_wanted) {
-        if (!o_.screenshot.empty()) takeScreenshot(o_.screenshot);
-        done = true;
+        if (!o_.then_settings.empty() && !then_applied) {
+          if (!o_.screenshot_before.empty()) takeScreenshot(o_.screenshot_before);
+          try {
+            for (const std::string& setting : o_.then_settings) applySetting(slot().edited, setting);
+          } catch (const std::exception& e) {
+            std::cerr << "shadelab-view: " << e.what() << "\n";
+            exit_code = 2;
+            break;
+          }
+          markEdited();  // what a panel widget does
+          then_applied = true;
+          frames_after_edit_ = 0;
+          settled_frames = 0;
+          frames_wanted = 1;  // the screenshot of the next frame
+        } else {
+          if (!o_.screenshot.empty()) takeScreenshot(o_.screenshot);
+          done = true;
+        }
       }
     }
     writeStatus(done);

@@ -31,6 +31,11 @@ struct ViewerOptions {
   std::filesystem::path screenshot;
   int frames = 0;
   bool wait_build_ok = false;   // count frames only after a build that compiled
+  // Scripted edits as the panel makes them: once idle after `frames` frames, a
+  // screenshot to screenshot_before (if given), these settings, and the
+  // screenshot of the very next frame.
+  std::vector<std::string> then_settings;
+  std::filesystem::path screenshot_before;
   double timeout_seconds = 0;   // give up (exit 3) when not done by then; 0: 120 s when scripted
   std::filesystem::path status_file;  // JSON: what the window shows, rewritten when it changes
   float spin_degrees = 0;             // orbit this far every frame (re-renders each frame)
