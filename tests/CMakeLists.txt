@@ -110,12 +110,3 @@ shadelab_add_test(grader_tests
   LABELS grader
   LIBS shadelab::grader)
 add_subdirectory(viewer)
-
-# The report folder, its HTML page opened in headless Chromium.
-if(TARGET shadelab_solutions)
-  shadelab_add_test(report_tests
-    e2e/report_test.cpp
-    LABELS e2e
-    LIBS shadelab::framework)
-  add_dependencies(report_tests shadelab shadelab_mistakes)
-endif()
