@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <dlfcn.h>
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
@@ -21,6 +22,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -111,6 +113,66 @@ CommandRun runCommand(const std::string& command) {
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return run;
 }
+
+
+// Synthetic keyboard and mouse input through the XTEST extension (libXtst,
+// loaded at run time: its headers need not be installed).
+class FakeInput {
+ public:
+  explicit FakeInput(const std::string& display) {
+    x11_ = dlopen("libX11.so.6", RTLD_NOW | RTLD_LOCAL);
+    xtst_ = dlopen("libXtst.so.6", RTLD_NOW | RTLD_LOCAL);
+    if (x11_ == nullptr || xtst_ == nullptr) return;
+    open_ = reinterpret_cast<Display* (*)(const char*)>(dlsym(x11_, "XOpenDisplay"));
+    close_ = reinterpret_cast<int (*)(Display*)>(dlsym(x11_, "XCloseDisplay"));
+    flush_ = reinterpret_cast<int (*)(Display*)>(dlsym(x11_, "XFlush"));
+    keycode_ = reinterpret_cast<unsigned char (*)(Display*, unsigned long)>(dlsym(x11_, "XKeysymToKeycode"));
+    motion_ = reinterpret_cast<int (*)(Display*, int, int, int, unsigned long)>(dlsym(xtst_, "XTestFakeMotionEvent"));
+    button_ = reinterpret_cast<int (*)(Display*, unsigned, int, unsigned long)>(dlsym(xtst_, "XTestFakeButtonEvent"));
+    key_ = reinterpret_cast<int (*)(Display*, unsigned, int, unsigned long)>(dlsym(xtst_, "XTestFakeKeyEvent"));
+    if (open_ && close_ && flush_ && keycode_ && motion_ && button_ && key_) display_ = open_(display.c_str());
+  }
+  ~FakeInput() {
+    if (display_ != nullptr) close_(display_);
+  }
+  FakeInput(const FakeInput&) = delete;
+  FakeInput& operator=(const FakeInput&) = delete;
+  bool ok() const { return display_ != nullptr; }
+
+  void move(int x, int y) {
+    motion_(display_, -1, x, y, 0);
+    flush_(display_);
+    pause(60);
+  }
+  void button(unsigned b, bool press) {
+    button_(display_, b, press ? 1 : 0, 0);
+    flush_(display_);
+    pause(60);
+  }
+  // A quick tap: the viewer queues presses, so it sees one even during a render.
+  void key(unsigned long keysym) {
+    const unsigned code = keycode_(display_, keysym);
+    key_(display_, code, 1, 0);
+    flush_(display_);
+    pause(30);
+    key_(display_, code, 0, 0);
+    flush_(display_);
+    pause(60);
+  }
+  static void pause(int ms) { std::this_thread::sleep_for(std::chrono::milliseconds(ms)); }
+
+ private:
+  struct Display;
+  void *x11_ = nullptr, *xtst_ = nullptr;
+  Display* display_ = nullptr;
+  Display* (*open_)(const char*) = nullptr;
+  int (*close_)(Display*) = nullptr;
+  int (*flush_)(Display*) = nullptr;
+  unsigned char (*keycode_)(Display*, unsigned long) = nullptr;
+  int (*motion_)(Display*, int, int, int, unsigned long) = nullptr;
+  int (*button_)(Display*, unsigned, int, unsigned long) = nullptr;
+  int (*key_)(Display*, unsigned, int, unsigned long) = nullptr;
+};
 
 class ViewerTest : public ::testing::Test {
  protected:
@@ -362,6 +424,96 @@ TEST_F(ViewerTest, ASyntaxErrorIsShownInTheWindowAndFixingItReRenders) {
   EXPECT_LE(maxDifference(scenePart(file("fixed.png"), fixed), grader), 1);
   std::error_code ignored;
   fs::remove_all(module.parent_path(), ignored);
+}
+
+
+// ---- keys, mouse and the panel, with synthetic input ----
+
+// The interactive window driven like a student would: next / previous scene,
+// an orbit drag and the camera reset, the panel's shininess slider (the highlight
+// changes in the very next frame), the screenshot key and quit.
+TEST_F(ViewerTest, KeysMouseAndTheShininessSliderDriveTheWindow) {
+  if (!fs::exists(kSolutions)) GTEST_SKIP() << "needs the reference implementation (not in a student kit)";
+  FakeInput input(xvfb_->display());
+  if (!input.ok()) GTEST_SKIP() << "no XTEST (libXtst.so.6) to synthesize input";
+  const std::string scene = "02_lighting/lecture_example_phong";
+  const fs::path status_file = file("status.json");
+  CommandRun run;
+  std::thread viewer([&] {
+    run = view("--impl solutions " + scene + " 02_lighting/spot_gl --timeout 150 --status-file " +
+               quote(status_file.string()) + " --screenshot-dir " + quote(dir_.string()));
+  });
+  struct Quit {  // on a failure below: quit the viewer, then wait for it
+    FakeInput& input;
+    std::thread& viewer;
+    ~Quit() {
+      if (!viewer.joinable()) return;
+      input.move(200, 300);
+      input.key(0x71);  // Q
+      viewer.join();
+    }
+  } quit{input, viewer};
+  const auto waitFor = [&](const char* what, const std::function<bool(const json&)>& ok) {
+    for (int i = 0; i < 600; ++i) {  // 60 s
+      const json st = readStatus(status_file);
+      if (st.is_object() && ok(st)) return st;
+      FakeInput::pause(100);
+    }
+    ADD_FAILURE() << "the window never showed: " << what << "\n" << readText(status_file);
+    return json();
+  };
+  json st = waitFor("the first render", [](const json& j) { return j.at("render").at("ok").get<bool>(); });
+  input.move(200, 300);  // over the image (keys go to the window under the pointer)
+
+  input.key(0xff53);  // Right
+  waitFor("the next scene", [](const json& j) { return j.at("index") == 1; });
+  input.key(0xff51);  // Left
+  st = waitFor("the first scene again", [](const json& j) { return j.at("index") == 0 && j.at("render").at("ok").get<bool>(); });
+  const json eye = st.at("camera").at("eye");
+
+  input.button(1, true);  // an orbit drag to the right
+  for (int x = 210; x <= 290; x += 10) input.move(x, 300);
+  input.button(1, false);
+  waitFor("the orbited camera", [&](const json& j) { return j.at("camera").at("eye") != eye && j.at("edited").get<bool>(); });
+  input.key(0x72);  // R
+  waitFor("the camera reset", [&](const json& j) { return j.at("camera").at("eye") == eye && !j.at("edited").get<bool>(); });
+
+  st = readStatus(status_file);  // the panel as it is now
+  const json slider = st.at("widgets").at("shininess");
+  ASSERT_GT(slider.at("width").get<double>(), 0) << st.dump(2);
+  const int sx = int(slider.at("x").get<double>() + 0.1 * slider.at("width").get<double>());
+  const int sy = int(slider.at("y").get<double>() + 0.5 * slider.at("height").get<double>());
+  input.move(sx, sy);
+  input.button(1, true);
+  input.button(1, false);
+  st = waitFor("the slider's shininess, rendered", [](const json& j) {
+    return j.at("shininess").at(0).get<double>() != 100 && j.at("rendered_frame").get<long>() > j.at("edited_frame").get<long>();
+  });
+  const double shininess = st.at("shininess").at(0).get<double>();
+  EXPECT_LT(shininess, 30) << "clicked at a tenth of the slider (0..128)";
+  EXPECT_EQ(st.at("rendered_frame").get<long>(), st.at("edited_frame").get<long>() + 1)
+      << "the edit renders in the next frame";
+
+  input.move(200, 300);
+  input.key(0x73);  // S: a screenshot into --screenshot-dir
+  const fs::path shot = dir_ / "shadelab-view-02_lighting-lecture_example_phong-001.png";
+  for (int i = 0; i < 200 && !fs::exists(shot); ++i) FakeInput::pause(100);
+  ASSERT_TRUE(fs::exists(shot));
+  st = readStatus(status_file);
+  input.key(0x33);  // 3
+  waitFor("the difference view", [](const json& j) { return j.at("view") == "difference"; });
+  input.key(0x71);  // Q
+  viewer.join();
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+
+  // The screenshot is the grader's render of the scene with the slider's value.
+  const fs::path saved = file("slider.json");
+  char value[32];
+  std::snprintf(value, sizeof value, "%.9g", shininess);
+  const CommandRun s = view("--impl solutions " + scene + " --set material.shininess=" + value + " --save " +
+                            quote(saved.string()) + " --screenshot " + quote(file("unused.png").string()));
+  ASSERT_EQ(s.exit_code, 0) << s.output;
+  EXPECT_LE(maxDifference(scenePart(shot, st), graderRender(saved.string(), "solutions")), 1);
 }
 
 // ---- the window's own GL ----

@@ -65,6 +65,7 @@ int main(int argc, char** argv) {
   app.add_flag("--no-watch", no_watch, "do not rebuild when your sources change");
   app.add_option("--screenshot", o.screenshot,
                  "write a PNG of the window once it is idle (after --frames frames), then quit");
+  app.add_option("--screenshot-dir", o.screenshot_dir, "where the S key writes its screenshots (default: here)");
   app.add_option("--frames", o.frames, "frames to show once idle before the screenshot (default 2)")
       ->check(CLI::PositiveNumber);
   app.add_option("--then-set", o.then_settings,

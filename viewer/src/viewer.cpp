@@ -155,7 +155,10 @@ class Viewer {
   void writeStatus(bool force);
   nlohmann::json status() const;
   void selectScene(std::size_t index);
-  void markEdited() { slot().params_edited = true, dirty_actual_ = dirty_expected_ = true; }
+  void markEdited() {
+    slot().params_edited = true, dirty_actual_ = dirty_expected_ = true;
+    edited_frame_ = frame_;
+  }
   void markCameraMoved() { dirty_actual_ = dirty_expected_ = true; }
   SceneSlot& slot() { return slots_[current_]; }
   const SceneSlot& slot() const { return slots_[current_]; }
@@ -205,6 +208,7 @@ class Viewer {
   // input
   enum class Drag { None, Orbit, Pan, Split };
   Drag drag_ = Drag::None;
+  std::vector<int> pressed_keys_;  // filled by the GLFW key callback
   float image_x_ = 0, image_y_ = 0, image_scale_ = 1;  // where the render is drawn
 
   // timing
@@ -212,6 +216,8 @@ class Viewer {
   std::vector<double> all_frame_ms_, all_render_ms_;
   double last_render_ms_ = 0;
   int frames_after_edit_ = -1;  // frames drawn since a scripted --then-set edit
+  long frame_ = 0, rendered_frame_ = -1, edited_frame_ = -1;  // for the status file
+  float shininess_widget_[4] = {0, 0, 0, 0};                 // the first shininess slider: x, y, w, h
   std::string last_status_;
   Clock::time_point started_ = Clock::now();
 };
@@ -305,6 +311,11 @@ void Viewer::openWindow() {
   io.IniFilename = nullptr;  // no imgui.ini in the student's folder
   ImGui::StyleColorsDark();
   ImGui::GetStyle().WindowRounding = 0;
+  // Before ImGui's backend installs its callbacks: it chains to this one.
+  glfwSetWindowUserPointer(window_, this);
+  glfwSetKeyCallback(window_, [](GLFWwindow* window, int key, int, int action, int) {
+    if (action == GLFW_PRESS) static_cast<Viewer*>(glfwGetWindowUserPointer(window))->pressed_keys_.push_back(key);
+  });
   imgui_glfw_ = ImGui_ImplGlfw_InitForOpenGL(window_, true);
   imgui_renderer_ = std::make_unique<ImGuiRenderer>(gl_);
 }
@@ -474,6 +485,7 @@ void Viewer::renderIfNeeded() {
   textures_stale_ = true;
   last_render_ms_ = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   all_render_ms_.push_back(last_render_ms_);
+  rendered_frame_ = frame_;
 }
 
 void Viewer::uploadTextures() {
@@ -504,7 +516,7 @@ fs::path Viewer::nextScreenshotName() const {
   for (int n = 1;; ++n) {
     char suffix[16];
     std::snprintf(suffix, sizeof suffix, "-%03d.png", n);
-    fs::path p = "shadelab-view-" + s.entry.exercise + "-" + s.entry.name + suffix;
+    fs::path p = o_.screenshot_dir / ("shadelab-view-" + s.entry.exercise + "-" + s.entry.name + suffix);
     if (!fs::exists(p)) return p;
   }
 }
@@ -549,8 +561,12 @@ void Viewer::handleInput() {
     }
   }
 
+  // Keys pressed since the last frame, even if already released (a quick tap
+  // during a slow render would be lost in ImGui's key-down state).
+  std::vector<int> keys;
+  keys.swap(pressed_keys_);
   if (io.WantCaptureKeyboard) return;
-  const auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
+  const auto pressed = [&](int key) { return std::find(keys.begin(), keys.end(), key) != keys.end(); };
   if (pressed(GLFW_KEY_RIGHT) || pressed(GLFW_KEY_PAGE_DOWN) || pressed(GLFW_KEY_N)) selectScene(current_ + 1);
   if (pressed(GLFW_KEY_LEFT) || pressed(GLFW_KEY_PAGE_UP) || pressed(GLFW_KEY_P))
     selectScene(current_ + slots_.size() - 1);
@@ -630,6 +646,11 @@ void Viewer::drawImageArea() {
       break;
     }
   }
+  // The last action's result (saved, screenshot), under the image: the panel's
+  // layout stays put.
+  if (!message_.empty())
+    draw->AddText(ImVec2(8, area_h - ImGui::GetFontSize() - 6),
+                  message_is_error_ ? IM_COL32(255, 110, 100, 255) : IM_COL32(120, 230, 120, 255), message_.c_str());
   if (last_build_ && !last_build_->ok) drawBuildError();
 }
 
@@ -743,11 +764,6 @@ void Viewer::drawPanel() {
   for (double ms : frame_ms_) avg += ms;
   if (!frame_ms_.empty()) avg /= double(frame_ms_.size());
   ImGui::Text("frame %.1f ms (%.0f fps), last render %.1f ms", avg, avg > 0 ? 1000 / avg : 0.0, last_render_ms_);
-  if (!message_.empty()) {
-    ImGui::PushStyleColor(ImGuiCol_Text, message_is_error_ ? kRed : kGreen);
-    ImGui::TextWrapped("%s", message_.c_str());
-    ImGui::PopStyleColor();
-  }
 
   // view
   ImGui::Separator();
@@ -803,6 +819,11 @@ void Viewer::drawPanel() {
           changed |= colorEdit("specular", m.specular);
           changed |= colorEdit("emission", m.emission);
           changed |= ImGui::SliderFloat("shininess", &m.shininess, 0, 128, "%.1f");
+          if (i == 0) {
+            const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+            shininess_widget_[0] = a.x, shininess_widget_[1] = a.y;
+            shininess_widget_[2] = b.x - a.x, shininess_widget_[3] = b.y - a.y;
+          }
           if (changed) markEdited();
           if (e.objects.size() != 1) ImGui::TreePop();
         }
@@ -980,6 +1001,18 @@ nlohmann::json Viewer::status() const {
                        {"height", s.loaded ? s.edited.height : 0}};
   out["message"] = message_;
   if (frames_after_edit_ >= 0) out["frames_after_edit"] = frames_after_edit_;
+  // Frame numbers: the one drawn last, the last with a render, the last with an edit.
+  out["frame"] = frame_;
+  out["rendered_frame"] = rendered_frame_;
+  out["edited_frame"] = edited_frame_;
+  if (s.loaded) {
+    const Camera& c = s.edited.camera;
+    out["camera"] = {{"eye", {c.eye.x, c.eye.y, c.eye.z}}, {"target", {c.target.x, c.target.y, c.target.z}}};
+  }
+  // Where widgets are, for tests that drive the window with synthetic input.
+  out["widgets"] = {{"shininess",
+                     {{"x", shininess_widget_[0]}, {"y", shininess_widget_[1]},
+                      {"width", shininess_widget_[2]}, {"height", shininess_widget_[3]}}}};
   return out;
 }
 
@@ -1042,6 +1075,7 @@ int Viewer::run() {
     if (scripted || !wait) glfwPollEvents();
     else glfwWaitEventsTimeout(0.25);
     const auto frame_start = Clock::now();
+    ++frame_;
 
     pollBuild();
     if (o_.spin_degrees != 0 && slot().loaded) {

@@ -30,6 +30,7 @@ struct ViewerOptions {
   // viewer is idle (no build running, nothing left to render), then quit.
   std::filesystem::path screenshot;
   int frames = 0;
+  std::filesystem::path screenshot_dir;  // where the S key writes (default: the current folder)
   bool wait_build_ok = false;   // count frames only after a build that compiled
   // Scripted edits as the panel makes them: once idle after `frames` frames, a
   // screenshot to screenshot_before (if given), these settings, and the
