@@ -147,6 +147,7 @@ class Viewer {
   void pollBuild();
   void renderIfNeeded();
   void uploadTextures();
+  void uploadHeatmap();
   void handleInput();
   void drawImageArea();
   void drawPanel();
@@ -198,12 +199,14 @@ class Viewer {
   std::optional<Image> expected_;
   std::string expected_source_, expected_note_;
   std::optional<grader::Comparison> comparison_;
-  bool textures_stale_ = true;
+  bool textures_stale_ = true, heat_stale_ = true;
   View view_;
   float split_;
   std::string message_;  // the last action's result (saved, screenshot ...)
   bool message_is_error_ = false;
   std::string save_path_;
+  std::string title_;  // the scene the window's title names
+  std::string save_for_;  // the scene save_path_ was made for
 
   // input
   enum class Drag { None, Orbit, Pan, Split };
@@ -414,6 +417,10 @@ void Viewer::renderIfNeeded() {
   SceneSlot& s = slot();
   if (!dirty_actual_ && !dirty_expected_) return;
   const auto start = Clock::now();
+  if (title_ != s.entry.id()) {
+    title_ = s.entry.id();
+    glfwSetWindowTitle(window_, ("shadelab view - " + title_).c_str());
+  }
   if (!loadSlot(s)) {
     actual_ = {};
     actual_.error = s.load_error;
@@ -503,6 +510,13 @@ void Viewer::uploadTextures() {
   } else {
     expected_tex_.destroy(gl_);
   }
+  heat_stale_ = true;
+}
+
+// The heatmap only when the difference view shows it.
+void Viewer::uploadHeatmap() {
+  if (!heat_stale_ || view_ != View::Difference) return;
+  heat_stale_ = false;
   if (actual_.image && expected_) {
     const Rgba8 h = errorHeatmap(*actual_.image, *expected_, slot().edited.grading.tolerance.channel_threshold);
     heat_tex_.upload(gl_, h.width, h.height, h.pixels.data());
@@ -609,12 +623,14 @@ void Viewer::drawImageArea() {
   const ImVec2 p0(image_x_, image_y_), p1(image_x_ + float(w) * scale, image_y_ + float(h) * scale);
   ImDrawList* draw = ImGui::GetBackgroundDrawList();
 
-  const auto message = [&](const std::string& text, ImU32 color) {
-    draw->AddRectFilled(p0, p1, IM_COL32(40, 40, 46, 255));
-    const float wrap = std::max(50.0f, p1.x - p0.x - 32);
-    draw->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(p0.x + 16, p0.y + 16), color, text.c_str(), nullptr,
-                  wrap);
+  // A message instead of a picture, over the part [u0, u1] of the image's width.
+  const auto message = [&](const std::string& text, ImU32 color, float u0 = 0, float u1 = 1) {
+    const float x0 = p0.x + u0 * (p1.x - p0.x), x1 = p0.x + u1 * (p1.x - p0.x);
+    draw->AddRectFilled(ImVec2(x0, p0.y), ImVec2(x1, p1.y), IM_COL32(40, 40, 46, 255));
+    draw->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(x0 + 12, p0.y + 16), color, text.c_str(), nullptr,
+                  std::max(50.0f, x1 - x0 - 24));
   };
+  const ImU32 red = IM_COL32(255, 120, 110, 255), yellow = IM_COL32(255, 210, 90, 255);
   const auto image = [&](const WindowTexture& t, float u0, float u1) {
     draw->AddImage(textureId(t), ImVec2(p0.x + u0 * (p1.x - p0.x), p0.y), ImVec2(p0.x + u1 * (p1.x - p0.x), p1.y),
                    ImVec2(u0, 0), ImVec2(u1, 1));
@@ -625,22 +641,23 @@ void Viewer::drawImageArea() {
   switch (view_) {
     case View::Yours:
       if (!actual_tex_.empty()) image(actual_tex_, 0, 1);
-      else message(actual_.error, IM_COL32(255, 120, 110, 255));
+      else message(actual_.error, red);
       break;
     case View::Reference:
       if (!expected_tex_.empty()) image(expected_tex_, 0, 1);
-      else message(no_reference, IM_COL32(255, 210, 90, 255));
+      else message(no_reference, yellow);
       break;
     case View::Difference:
       if (!heat_tex_.empty()) image(heat_tex_, 0, 1);
-      else message(actual_tex_.empty() ? actual_.error : no_reference, IM_COL32(255, 210, 90, 255));
+      else if (actual_tex_.empty()) message(actual_.error, red);
+      else message(no_reference, yellow);
       break;
     case View::Split: {
       const float u = std::round(split_ * float(w)) / float(w);
       if (!actual_tex_.empty()) image(actual_tex_, 0, u);
+      else message(actual_.error, red, 0, u);
       if (!expected_tex_.empty()) image(expected_tex_, u, 1);
-      if (actual_tex_.empty() || expected_tex_.empty())
-        message(actual_tex_.empty() ? actual_.error : no_reference, IM_COL32(255, 210, 90, 255));
+      else message(no_reference, yellow, u, 1);
       const float x = p0.x + u * (p1.x - p0.x);
       draw->AddLine(ImVec2(x, p0.y), ImVec2(x, p1.y), IM_COL32(255, 255, 255, 200), 1);
       break;
@@ -887,7 +904,10 @@ void Viewer::drawPanel() {
       s.params_edited = false;
       markCameraMoved();
     }
-    if (save_path_.empty()) save_path_ = s.entry.name + "_edited.json";
+    if (save_path_.empty() || save_for_ != s.entry.id()) {
+      save_path_ = s.entry.name + "_edited.json";
+      save_for_ = s.entry.id();
+    }
     ImGui::SetNextItemWidth(kPanelWidth - 150);
     ImGui::InputText("##save", &save_path_);
     ImGui::SameLine();
@@ -903,6 +923,9 @@ void Viewer::drawPanel() {
     }
   }
 
+  if (s.loaded && ImGui::CollapsingHeader("Functions this scene calls")) {
+    for (const std::string& f : grader::requiredFunctions(s.edited)) ImGui::BulletText("%s", f.c_str());
+  }
   if (ImGui::CollapsingHeader("Keys and mouse")) {
     ImGui::TextUnformatted(
         "left drag      orbit          wheel       zoom\n"
@@ -1087,6 +1110,7 @@ int Viewer::run() {
     if (frames_after_edit_ >= 0) ++frames_after_edit_;
     uploadTextures();
 
+    uploadHeatmap();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
     drawImageArea();
