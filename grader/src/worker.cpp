@@ -1,19 +1,32 @@
 #include "shadelab/grader/worker.h"
 
+#include "sandbox.h"
+
 #include "shadelab/gl_context.h"
 #include "shadelab/student_error.h"
 
+#include <fcntl.h>
+#include <grp.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
+#include <ucontext.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iostream>
 #include <map>
+#include <new>
+#include <optional>
 #include <thread>
 
 namespace shadelab::grader {
@@ -33,34 +46,54 @@ const char* toString(Outcome outcome) {
   return "?";
 }
 
+std::uint64_t defaultAddressSpaceLimit() {
+  const std::uint64_t cpus = std::max(1u, std::thread::hardware_concurrency());
+  return std::max<std::uint64_t>(8ull << 30, (4ull << 30) + cpus * (128ull << 20));
+}
+
 namespace {
 
-// The worker's answer travels through a file: a length-prefixed binary record.
+// ---- the worker's answer: a length-prefixed binary record -----------------
+
 class Writer {
  public:
-  explicit Writer(const fs::path& file) : out_(file, std::ios::binary) {}
-  template <typename T> void pod(const T& v) { out_.write(reinterpret_cast<const char*>(&v), sizeof v); }
-  void str(const std::string& s) { pod<std::uint64_t>(s.size()); out_.write(s.data(), std::streamsize(s.size())); }
-  void floats(const std::vector<float>& v) { pod<std::uint64_t>(v.size()); out_.write(reinterpret_cast<const char*>(v.data()), std::streamsize(v.size() * sizeof(float))); }
-  bool ok() { out_.flush(); return bool(out_); }
+  template <typename T> void pod(const T& v) { out_.append(reinterpret_cast<const char*>(&v), sizeof v); }
+  void str(const std::string& s) { pod<std::uint64_t>(s.size()); out_.append(s); }
+  void floats(const std::vector<float>& v) {
+    pod<std::uint64_t>(v.size());
+    out_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(float));
+  }
+  std::string& bytes() { return out_; }
  private:
-  std::ofstream out_;
+  std::string out_;
 };
 
 class Reader {
  public:
-  explicit Reader(const fs::path& file) : in_(file, std::ios::binary) {}
-  template <typename T> T pod() { T v{}; in_.read(reinterpret_cast<char*>(&v), sizeof v); return v; }
-  std::string str() { std::string s(checked(pod<std::uint64_t>()), '\0'); in_.read(s.data(), std::streamsize(s.size())); return s; }
-  std::vector<float> floats() { std::vector<float> v(checked(pod<std::uint64_t>())); in_.read(reinterpret_cast<char*>(v.data()), std::streamsize(v.size() * sizeof(float))); return v; }
-  bool ok() const { return bool(in_); }
+  Reader(const std::string& bytes, std::size_t at = 0) : bytes_(bytes), at_(at) {}
+  template <typename T> T pod() { T v{}; take(&v, sizeof v); return v; }
+  std::string str() { std::string s(checked(pod<std::uint64_t>(), 1), '\0'); take(s.data(), s.size()); return s; }
+  std::vector<float> floats() {
+    std::vector<float> v(checked(pod<std::uint64_t>(), sizeof(float)));
+    take(v.data(), v.size() * sizeof(float));
+    return v;
+  }
+  std::size_t at() const { return at_; }
  private:
-  std::size_t checked(std::uint64_t n) { if (!in_ || n > (1ull << 32)) throw std::runtime_error("corrupt worker result"); return n; }
-  std::ifstream in_;
+  void take(void* to, std::size_t n) {
+    if (n > bytes_.size() - at_) throw std::runtime_error("truncated worker result");
+    std::memcpy(to, bytes_.data() + at_, n);
+    at_ += n;
+  }
+  std::size_t checked(std::uint64_t n, std::size_t size) const {
+    if (n > (bytes_.size() - at_) / size) throw std::runtime_error("corrupt worker result");
+    return static_cast<std::size_t>(n);
+  }
+  const std::string& bytes_;
+  std::size_t at_;
 };
 
-void writeResult(const fs::path& file, const WorkerResult& r) {
-  Writer w(file);
+void encode(Writer& w, const WorkerResult& r) {
   w.pod(static_cast<int>(r.outcome));
   w.str(r.message);
   w.pod(r.render.milliseconds);
@@ -70,27 +103,52 @@ void writeResult(const fs::path& file, const WorkerResult& r) {
   w.pod(r.render.numeric);
   w.pod(r.render.image.width); w.pod(r.render.image.height);
   w.floats(r.render.image.pixels);
-  w.ok();
 }
 
-WorkerResult readResult(const fs::path& file) {
-  Reader in(file);
+WorkerResult decode(Reader& in) {
   WorkerResult r;
-  r.outcome = static_cast<Outcome>(in.pod<int>());
+  const int outcome = in.pod<int>();
+  if (outcome < 0 || outcome > static_cast<int>(Outcome::OutOfMemory)) throw std::runtime_error("corrupt worker result");
+  r.outcome = static_cast<Outcome>(outcome);
   r.message = in.str();
   r.render.milliseconds = in.pod<double>();
   r.render.gl.backend = in.str(); r.render.gl.version = in.str(); r.render.gl.renderer = in.str(); r.render.gl.vendor = in.str();
-  for (auto n = in.pod<std::uint64_t>(); n > 0 && n < 64; --n) r.render.gl_errors.push_back(in.str());
+  const auto errors = in.pod<std::uint64_t>();
+  if (errors > 4096) throw std::runtime_error("corrupt worker result");
+  for (auto n = errors; n > 0; --n) r.render.gl_errors.push_back(in.str());
   r.render.numeric = in.pod<NumericIssues>();
   r.render.image.width = in.pod<int>(); r.render.image.height = in.pod<int>();
   r.render.image.pixels = in.floats();
-  if (!in.ok() || r.render.image.pixels.size() != std::size_t(r.render.image.width) * r.render.image.height * 4)
+  if (r.render.image.width < 0 || r.render.image.height < 0 ||
+      r.render.image.pixels.size() != std::size_t(r.render.image.width) * r.render.image.height * 4)
     throw std::runtime_error("truncated worker result");
   return r;
 }
 
-// Where the child writes its answer; read by the atexit hook below.
-fs::path g_result_file;
+bool writeAll(int fd, const std::string& bytes) {
+  for (std::size_t at = 0; at < bytes.size();) {
+    const ssize_t n = write(fd, bytes.data() + at, bytes.size() - at);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    at += static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+std::string readFile(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// ---- the child: one scene, then _exit ------------------------------------
+
+int g_result_fd = -1;  // where the child writes its answer (also from the atexit hook)
+
+void writeResult(const WorkerResult& r) {
+  Writer w;
+  encode(w, r);
+  writeAll(g_result_fd, w.bytes());
+}
 
 // Student code that calls exit() would otherwise run the process's exit
 // handlers, which can hang inside Mesa; this hook runs first and leaves at once.
@@ -98,17 +156,102 @@ void onEarlyExit() {
   WorkerResult r;
   r.outcome = Outcome::StudentError;
   r.message = "the student's code called exit() while rendering";
-  writeResult(g_result_file, r);
+  writeResult(r);
   _exit(3);
 }
 
+constexpr char kStackOverflowNote[] = "\n[shadelab: stack overflow]\n";
+
+// A fault within 64 KiB of the stack pointer is a stack overflow: say so in the
+// log (the parent looks for the note), then die from the signal as before.
+// Runs on an alternate stack in the main thread; other threads die without a note.
+void onFault(int sig, siginfo_t* info, void* context) {
+  if (info->si_code > 0 && context != nullptr) {  // raised by the kernel, not by kill() or raise()
+    const auto* uc = static_cast<const ucontext_t*>(context);
+#if defined(__x86_64__)
+    const auto sp = static_cast<std::uintptr_t>(uc->uc_mcontext.gregs[REG_RSP]);
+#elif defined(__aarch64__)
+    const auto sp = static_cast<std::uintptr_t>(uc->uc_mcontext.sp);
+#else
+    const std::uintptr_t sp = 0;
+#endif
+    const auto addr = reinterpret_cast<std::uintptr_t>(info->si_addr);
+    if (sp != 0 && addr + 65536 >= sp && addr <= sp + 65536) {
+      [[maybe_unused]] const auto n = write(2, kStackOverflowNote, sizeof kStackOverflowNote - 1);
+    }
+  }
+  signal(sig, SIG_DFL);
+  raise(sig);
+}
+
+void noteStackOverflows() {
+  static char alternate[64 * 1024];
+  stack_t ss{};
+  ss.ss_sp = alternate;
+  ss.ss_size = sizeof alternate;
+  sigaltstack(&ss, nullptr);
+  struct sigaction action {};
+  action.sa_sigaction = onFault;
+  action.sa_flags = SA_SIGINFO | SA_ONSTACK | SA_NODEFER;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGSEGV, &action, nullptr);
+  sigaction(SIGBUS, &action, nullptr);
+}
+
+struct ChildSetup {
+  fs::path result_file, log_file, mesa_cache;
+  pid_t parent = 0;
+  std::uint32_t uid = 0;  // 0 = keep the grader's user
+  rlim_t cpu_seconds = 0, address_space = 0, file_size = 0, processes = 0;
+};
+
+void limit(int resource, rlim_t soft, rlim_t hard) {
+  rlimit current{};
+  getrlimit(resource, &current);
+  rlimit wanted{std::min(soft, current.rlim_max), std::min(hard, current.rlim_max)};
+  setrlimit(resource, &wanted);
+}
+
 // Runs in the child: never returns.
-[[noreturn]] void workerMain(const Scene& scene, const WorkerOptions& options, const fs::path& result_file) {
-  rlimit no_core{0, 0};
-  setrlimit(RLIMIT_CORE, &no_core);
-  g_result_file = result_file;
-  std::atexit(onEarlyExit);
+[[noreturn]] void childMain(const Scene& scene, const WorkerOptions& options, const ChildSetup& setup) {
+  setpgid(0, 0);
+  prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (getppid() != setup.parent) _exit(1);
+
+  // Files first (as the grader's user, in a folder only it can list), then
+  // the limits, then the unprivileged user, then student code.
+  const int result_fd = open(setup.result_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
+  const int log_fd = open(setup.log_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND, 0600);
+  const int null_fd = open("/dev/null", O_RDONLY);
+  if (result_fd < 0 || log_fd < 0 || null_fd < 0) _exit(4);
+  dup2(null_fd, 0);
+  dup2(log_fd, 1);  // "print gigabytes" ends at the file-size limit
+  dup2(log_fd, 2);
+  dup2(result_fd, 3);
+  close_range(4, ~0U, 0);  // the sandbox's pipe to the trusted parent, and anything else
+  g_result_fd = 3;
+  if (!setup.mesa_cache.empty()) setenv("MESA_SHADER_CACHE_DIR", setup.mesa_cache.c_str(), 1);
+
+  limit(RLIMIT_CORE, 0, 0);
+  limit(RLIMIT_CPU, setup.cpu_seconds, setup.cpu_seconds + 1);
+  limit(RLIMIT_AS, setup.address_space, setup.address_space);
+  limit(RLIMIT_FSIZE, setup.file_size, setup.file_size);
+  limit(RLIMIT_NPROC, setup.processes, setup.processes);
+  signal(SIGXFSZ, SIG_IGN);  // past the limit, writes fail with EFBIG instead of killing the scene
+  noteStackOverflows();
+
   WorkerResult r;
+  if (setup.uid != 0) {
+    const gid_t gid = setup.uid;
+    if (setgroups(0, nullptr) != 0 || setresgid(gid, gid, gid) != 0 || setresuid(setup.uid, setup.uid, setup.uid) != 0) {
+      r.message = std::string("cannot switch to the unprivileged user ") + std::to_string(setup.uid) + ": " +
+                  std::strerror(errno);
+      writeResult(r);
+      _exit(0);
+    }
+  }
+
+  std::atexit(onEarlyExit);
   try {
     auto impl = Implementation::load(options.module);
     try {
@@ -123,6 +266,10 @@ void onEarlyExit() {
     } catch (const GlError& e) {
       r.outcome = Outcome::FrameworkError;
       r.message = e.what();
+    } catch (const std::bad_alloc&) {
+      r.outcome = Outcome::OutOfMemory;
+      r.message = "ran out of memory: an allocation failed at the " +
+                  std::to_string(setup.address_space >> 30) + " GiB address-space limit (std::bad_alloc)";
     } catch (const std::exception& e) {
       r.outcome = Outcome::StudentError;
       r.message = std::string("exception while rendering: ") + e.what();
@@ -130,34 +277,210 @@ void onEarlyExit() {
       r.outcome = Outcome::StudentError;
       r.message = "student code threw something that is not a std::exception";
     }
+  } catch (const std::bad_alloc&) {
+    r.outcome = Outcome::OutOfMemory;
+    r.message = "ran out of memory while loading the implementation (std::bad_alloc)";
   } catch (const std::exception& e) {
     r.outcome = Outcome::FrameworkError;
     r.message = e.what();
   }
-  writeResult(result_file, r);
+  writeResult(r);
   std::fflush(nullptr);
   _exit(0);  // skip static destructors: they belong to the parent
 }
 
-std::string signalText(int status) {
-  const int sig = WTERMSIG(status);
-  return std::string("the renderer crashed with signal ") + std::to_string(sig) + " (" + strsignal(sig) +
-         ") while running the implementation's code";
+// ---- the parent ----------------------------------------------------------
+
+std::string signalName(int sig) {
+  const char* abbrev = sigabbrev_np(sig);
+  const char* text = sigdescr_np(sig);
+  std::string description = text != nullptr ? text : "unknown signal";
+  if (!description.empty()) description[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(description[0])));
+  return (abbrev != nullptr ? std::string("SIG") + abbrev : "signal " + std::to_string(sig)) + " (" + description + ")";
+}
+
+// The last lines the child printed, for the message: printable, short.
+std::string outputTail(const fs::path& log, bool& stack_overflow, bool& out_of_memory) {
+  std::ifstream in(log, std::ios::binary | std::ios::ate);
+  if (!in) return "";
+  const auto size = static_cast<std::streamoff>(in.tellg());
+  const std::streamoff from = std::max<std::streamoff>(0, size - 4096);
+  in.seekg(from);
+  std::string text(static_cast<std::size_t>(size - from), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  for (auto at = text.find(kStackOverflowNote); at != std::string::npos; at = text.find(kStackOverflowNote)) {
+    stack_overflow = true;
+    text.erase(at, sizeof kStackOverflowNote - 1);
+  }
+  out_of_memory = text.find("out of memory") != std::string::npos || text.find("Allocation failed") != std::string::npos;
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.pop_back();
+  if (text.size() > 400) text = "..." + text.substr(text.size() - 400);
+  for (char& c : text)
+    if (c == '\n') c = '|';
+    else if (static_cast<unsigned char>(c) < 32 || static_cast<unsigned char>(c) > 126) c = '?';
+  return text;
+}
+
+// Every process of one slot's user: only that user can be signalled by a
+// helper running as it, so kill(-1) reaches exactly the scene's leftovers.
+void killUser(std::uint32_t uid) {
+  for (int round = 0; round < 2; ++round) {
+    const pid_t helper = fork();
+    if (helper == 0) {
+      if (setresgid(uid, uid, uid) == 0 && setresuid(uid, uid, uid) == 0) kill(-1, SIGKILL);
+      _exit(0);
+    }
+    if (helper > 0) waitpid(helper, nullptr, 0);
+  }
+}
+
+// Orphans of a finished scene are re-parented to us (a subreaper): kill and
+// reap every child that is not a running scene. Only these pids are waited
+// for: a running scene's exit status must stay for the main loop.
+template <typename Running>
+void killOrphans(const Running& running) {
+  const pid_t self = getpid();
+  for (int round = 0; round < 50; ++round) {
+    std::vector<pid_t> found;
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator("/proc", ec)) {
+      const std::string name = entry.path().filename().string();
+      if (name.empty() || !std::all_of(name.begin(), name.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }))
+        continue;
+      std::ifstream stat(entry.path() / "stat");
+      std::string line;
+      std::getline(stat, line);
+      const auto close = line.rfind(')');
+      if (close == std::string::npos) continue;
+      char state = 0;
+      int ppid = 0;
+      if (std::sscanf(line.c_str() + close + 1, " %c %d", &state, &ppid) != 2 || ppid != self) continue;
+      const pid_t pid = std::stoi(name);
+      if (running.count(pid) == 0) found.push_back(pid);
+    }
+    if (found.empty()) return;
+    for (const pid_t pid : found) kill(pid, SIGKILL);
+    for (const pid_t pid : found) waitpid(pid, nullptr, 0);
+  }
+}
+
+// Tasks (processes and threads) of a user, as RLIMIT_NPROC counts them.
+rlim_t tasksOfUser(uid_t uid) {
+  rlim_t tasks = 0;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator("/proc", ec)) {
+    std::ifstream status(entry.path() / "status");
+    std::string line;
+    bool mine = false;
+    while (std::getline(status, line)) {
+      if (line.rfind("Uid:", 0) == 0) mine = std::strtoul(line.c_str() + 4, nullptr, 10) == uid;
+      if (line.rfind("Threads:", 0) == 0 && mine) tasks += std::strtoul(line.c_str() + 8, nullptr, 10);
+    }
+  }
+  return tasks;
+}
+
+std::uintmax_t folderSize(const fs::path& folder) {
+  std::uintmax_t size = 0;
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(folder, ec); !ec && it != fs::recursive_directory_iterator();
+       it.increment(ec))
+    if (it->is_regular_file(ec)) size += it->file_size(ec);
+  return size;
+}
+
+// A private, writable copy of the shader cache for one slot: Mesa turns its
+// cache off when it cannot write it (every shader compiled again, +60% CPU),
+// and a cache shared with student code would let one submission plant
+// compiled code for the next.
+fs::path prepareShaderCache(const fs::path& dir, int slot, std::uint32_t uid, const fs::path& seed) {
+  const fs::path home = dir / ("mesa-" + std::to_string(slot));
+  std::error_code ec;
+  fs::create_directories(home / "mesa_shader_cache", ec);
+  if (!seed.empty() && fs::is_directory(seed, ec) && folderSize(seed) < (64u << 20))
+    fs::copy(seed, home / "mesa_shader_cache", fs::copy_options::recursive | fs::copy_options::overwrite_existing, ec);
+  if (uid != 0) {
+    for (auto it = fs::recursive_directory_iterator(home, ec); !ec && it != fs::recursive_directory_iterator();
+         it.increment(ec))
+      if (lchown(it->path().c_str(), uid, uid) != 0) break;
+    if (chown(home.c_str(), uid, uid) != 0) return {};
+    chmod(home.c_str(), 0700);
+  }
+  return home;
 }
 
 }  // namespace
 
-std::vector<WorkerResult> renderInWorkers(const std::vector<const Scene*>& scenes, const WorkerOptions& options) {
+namespace detail {
+
+std::uint32_t uidBaseFor(pid_t owner) {
+  // 2^31 + pid * 256: above every ordinary user, one block of 256 per grader.
+  return (1u << 31) + static_cast<std::uint32_t>(owner) * 256u;
+}
+
+fs::path mesaShaderCache() {
+  auto flag = [](const char* name) { const char* v = std::getenv(name); return v != nullptr && *v != '\0' ? v : nullptr; };
+  if (const char* off = flag("MESA_SHADER_CACHE_DISABLE"); off != nullptr && std::strcmp(off, "false") != 0) return {};
+  fs::path base;
+  if (const char* dir = flag("MESA_SHADER_CACHE_DIR")) base = dir;
+  else if (const char* xdg = flag("XDG_CACHE_HOME")) base = xdg;
+  else if (const char* home = flag("HOME")) base = fs::path(home) / ".cache";
+  std::error_code ec;
+  const fs::path cache = base / "mesa_shader_cache";
+  return !base.empty() && fs::is_directory(cache, ec) ? cache : fs::path();
+}
+
+std::string encodeResults(const std::vector<WorkerResult>& results) {
+  Writer w;
+  w.pod<std::uint64_t>(0x31525753u);  // "SWR1"
+  w.pod<std::uint64_t>(results.size());
+  for (const auto& r : results) encode(w, r);
+  return std::move(w.bytes());
+}
+
+std::vector<WorkerResult> decodeResults(const std::string& blob, std::size_t count) {
+  Reader in(blob);
+  if (in.pod<std::uint64_t>() != 0x31525753u) throw std::runtime_error("the sandboxed worker sent no results");
+  if (in.pod<std::uint64_t>() != count) throw std::runtime_error("the sandboxed worker sent the wrong number of results");
+  std::vector<WorkerResult> results;
+  for (std::size_t i = 0; i < count; ++i) results.push_back(decode(in));
+  if (in.at() != blob.size()) throw std::runtime_error("the sandboxed worker sent more than its results");
+  return results;
+}
+
+std::vector<WorkerResult> renderForked(const std::vector<const Scene*>& scenes, const WorkerOptions& options,
+                                       const ForkOptions& fork_options) {
   using Clock = std::chrono::steady_clock;
   std::vector<WorkerResult> results(scenes.size());
   char dir_template[] = "/tmp/shadelab-workers-XXXXXX";
   if (mkdtemp(dir_template) == nullptr) throw std::runtime_error("cannot create a temporary folder in /tmp");
   const fs::path dir = dir_template;
+  const bool drop_user = fork_options.uid_base != 0 && !options.trusted;
+  if (drop_user) chmod(dir.c_str(), 0711);  // the slots' users reach their own cache folder, list nothing
 
-  struct Running { std::size_t index; Clock::time_point deadline; };
+  const int slots = std::clamp(options.jobs, 1, 256);
+  const rlim_t cpus = std::max(1u, std::thread::hardware_concurrency());
+  const rlim_t tasks_per_scene = 64 + 4 * cpus;  // llvmpipe's and the phong pipeline's threads, and headroom
+  ChildSetup base;
+  base.parent = getpid();
+  base.cpu_seconds = static_cast<rlim_t>(std::ceil(options.timeout_seconds * static_cast<double>(cpus))) + 1;
+  base.address_space = options.address_space_bytes != 0 ? options.address_space_bytes : defaultAddressSpaceLimit();
+  base.processes = drop_user ? tasks_per_scene : tasksOfUser(getuid()) + tasks_per_scene * static_cast<rlim_t>(slots);
+
+  struct Running { std::size_t index; int slot; Clock::time_point deadline; rlim_t file_size; };
   std::map<pid_t, Running> running;
+  std::vector<bool> busy(static_cast<std::size_t>(slots), false);
+  std::vector<std::optional<fs::path>> caches(static_cast<std::size_t>(slots));
   std::size_t next = 0;
   const auto limit = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.timeout_seconds));
+  auto slotUser = [&](int slot) { return drop_user ? fork_options.uid_base + static_cast<std::uint32_t>(slot) : 0u; };
+  auto fileOf = [&](std::size_t i, const char* kind) { return dir / (std::to_string(i) + kind); };
+  auto cleanUp = [&](int slot) {  // trusted code leaves nothing behind: no /proc scan per scene
+    if (drop_user) killUser(slotUser(slot));
+    if (!options.trusted) killOrphans(running);
+  };
+
+  prctl(PR_SET_CHILD_SUBREAPER, 1);  // a scene's orphans come to us, not to init
   // Map libOSMesa once here (a dlopen only: no context, no threads yet), so
   // that each forked worker does not pay ~60 ms to load it again. EGL's
   // loader also opens a display, which must not be shared across fork().
@@ -165,26 +488,63 @@ std::vector<WorkerResult> renderInWorkers(const std::vector<const Scene*>& scene
   std::fflush(nullptr);  // nothing buffered may be written twice by a child
 
   while (next < scenes.size() || !running.empty()) {
-    while (next < scenes.size() && static_cast<int>(running.size()) < std::max(1, options.jobs)) {
-      const fs::path file = dir / (std::to_string(next) + ".result");
+    while (next < scenes.size() && running.size() < static_cast<std::size_t>(slots)) {
+      const int slot = static_cast<int>(std::find(busy.begin(), busy.end(), false) - busy.begin());
+      ChildSetup setup = base;
+      setup.uid = slotUser(slot);
+      setup.result_file = fileOf(next, ".result");
+      setup.log_file = fileOf(next, ".log");
+      setup.file_size = std::max<rlim_t>(64u << 20, rlim_t(scenes[next]->width) * scenes[next]->height * 32 + (1u << 20));
+      if (!options.trusted) {
+        auto& cache = caches[static_cast<std::size_t>(slot)];
+        if (!cache) cache = prepareShaderCache(dir, slot, setup.uid, fork_options.mesa_cache_seed);
+        setup.mesa_cache = *cache;
+      }
       const pid_t pid = fork();
       if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
-      if (pid == 0) workerMain(*scenes[next], options, file);
-      running[pid] = {next, Clock::now() + limit};
+      if (pid == 0) childMain(*scenes[next], options, setup);
+      setpgid(pid, pid);
+      running[pid] = {next, slot, Clock::now() + limit, setup.file_size};
+      busy[static_cast<std::size_t>(slot)] = true;
       ++next;
     }
     int status = 0;
     const pid_t done = waitpid(-1, &status, WNOHANG);
     if (done > 0 && running.count(done)) {
-      const std::size_t i = running[done].index;
+      const Running run = running[done];
       running.erase(done);
-      const fs::path file = dir / (std::to_string(i) + ".result");
+      kill(-done, SIGKILL);  // whatever is left of its process group
+      cleanUp(run.slot);
+      busy[static_cast<std::size_t>(run.slot)] = false;
+      const std::size_t i = run.index;
       WorkerResult& r = results[i];
+      const std::string blob = readFile(fileOf(i, ".result"));
+      bool stack_overflow = false, out_of_memory = false;
+      const std::string output = outputTail(fileOf(i, ".log"), stack_overflow, out_of_memory);
+      std::error_code ec;
+      const auto printed = fs::file_size(fileOf(i, ".log"), ec);
       if (WIFSIGNALED(status)) {
-        const bool killed_by_us = r.outcome == Outcome::TimedOut;
-        if (!killed_by_us) { r.outcome = Outcome::Crashed; r.message = signalText(status); }
-      } else if (WIFEXITED(status) && fs::exists(file)) {  // exit code 3 = early exit, recorded
-        try { r = readResult(file); } catch (const std::exception& e) {
+        const int sig = WTERMSIG(status);
+        if (r.outcome == Outcome::TimedOut) {
+          // stopped by us
+        } else if (sig == SIGXCPU) {
+          r.outcome = Outcome::TimedOut;
+          r.message = "rendering used more than its " + std::to_string(base.cpu_seconds) +
+                      " s of CPU time and was stopped (an endless loop?)";
+        } else if (sig == SIGABRT && out_of_memory) {
+          r.outcome = Outcome::OutOfMemory;
+          r.message = "ran out of memory at the " + std::to_string(base.address_space >> 30) +
+                      " GiB address-space limit (the renderer aborted)";
+        } else {
+          r.outcome = Outcome::Crashed;
+          r.message = "the renderer crashed with " + signalName(sig) + " while running the implementation's code";
+          if (stack_overflow) r.message += ": a stack overflow (endless recursion, or a huge local array?)";
+        }
+      } else if (WIFEXITED(status) && !blob.empty()) {  // exit code 3 = early exit, recorded
+        try {
+          Reader in(blob);
+          r = decode(in);
+        } catch (const std::exception& e) {
           r.outcome = Outcome::StudentError;
           r.message = std::string("the worker's result is unreadable (") + e.what() + "); did student code exit early?";
         }
@@ -193,20 +553,45 @@ std::vector<WorkerResult> renderInWorkers(const std::vector<const Scene*>& scene
         r.message = "the renderer exited with status " + std::to_string(WEXITSTATUS(status)) +
                     " before finishing: does the student code call exit()?";
       }
+      if (r.outcome != Outcome::Rendered && r.outcome != Outcome::NotImplemented) {
+        if (!ec && printed >= run.file_size) r.message += "; its output was cut at " + std::to_string(printed >> 20) + " MiB";
+        if (!output.empty()) r.message += "; its last output: \"" + output + "\"";
+      }
+      fs::remove(fileOf(i, ".result"), ec);
+      fs::remove(fileOf(i, ".log"), ec);
       continue;
     }
     const auto now = Clock::now();
     for (auto& [pid, run] : running)
       if (now > run.deadline && results[run.index].outcome != Outcome::TimedOut) {
+        kill(-pid, SIGKILL);
         kill(pid, SIGKILL);
         results[run.index].outcome = Outcome::TimedOut;
-        results[run.index].message = "rendering took longer than " + std::to_string(int(options.timeout_seconds)) +
-                                     " s and was stopped (an endless loop?)";
+        char seconds[32];
+        std::snprintf(seconds, sizeof seconds, "%g", options.timeout_seconds);
+        results[run.index].message =
+            std::string("rendering took longer than ") + seconds + " s and was stopped (an endless loop?)";
       }
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
-  fs::remove_all(dir);
+  for (int slot = 0; slot < slots; ++slot)
+    if (drop_user) killUser(slotUser(slot));
+  killOrphans(running);
+  prctl(PR_SET_CHILD_SUBREAPER, 0);
+  std::error_code ec;
+  fs::remove_all(dir, ec);
   return results;
+}
+
+}  // namespace detail
+
+std::vector<WorkerResult> renderInWorkers(const std::vector<const Scene*>& scenes, const WorkerOptions& options) {
+  if (scenes.empty()) return {};
+  if (isolationFor(options) == "bwrap") return detail::renderInSandbox(scenes, options);
+  detail::ForkOptions fork_options;
+  if (geteuid() == 0) fork_options.uid_base = detail::uidBaseFor(getpid());
+  if (!options.trusted) fork_options.mesa_cache_seed = detail::mesaShaderCache();
+  return detail::renderForked(scenes, options, fork_options);
 }
 
 }  // namespace shadelab::grader

@@ -1,10 +1,21 @@
 // Renders scenes in child processes, so that a student's crash, endless loop or
 // broken GL state costs only that scene. The parent never runs student code.
+//
+// Isolation (docs/isolation.md): every scene renders in its own forked child
+// with rlimits (CPU time, address space, file size, processes), a wall-clock
+// timeout, its output captured in a capped file, and, when the grader runs as
+// root, an unprivileged user id of its own. With the bubblewrap sandbox, one
+// `bwrap` per grading run sets up the namespaces (no network, a read-only file
+// system, a private /tmp, no view of solutions/, any refs/ folder, the build's
+// other modules or home folders); a fork of the grader joins them and forks
+// the per-scene children there. The trusted parent gets the images back
+// through a pipe and compares them.
 #pragma once
 
 #include "shadelab/render.h"
 #include "shadelab/scene.h"
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -29,13 +40,34 @@ struct WorkerResult {
   RenderResult render;
 };
 
+// How the children are isolated beyond their rlimits.
+enum class Sandbox {
+  None,   // rlimits, a timeout and (as root) an unprivileged user: no file-system or network isolation
+  Bwrap,  // also inside bubblewrap; an error when bwrap does not work here
+  Auto,   // bwrap when it works, else rlimits only (with a warning); trusted code: rlimits only
+};
+
 struct WorkerOptions {
   std::filesystem::path module;  // the implementation to load
   int jobs = 2;                  // workers at once
   double timeout_seconds = 20;   // per scene, wall clock
+  Sandbox sandbox = Sandbox::None;
+  std::filesystem::path root;    // the repository: the sandbox hides it (solutions/, refs/) but for the scenes
+  bool trusted = false;          // the instructor's solutions: keep the grader's user id, no sandbox under Auto
+  std::uint64_t address_space_bytes = 0;  // per scene; 0 = defaultAddressSpaceLimit()
 };
 
 // One result per scene, in the same order.
 std::vector<WorkerResult> renderInWorkers(const std::vector<const Scene*>& scenes, const WorkerOptions& options);
+
+// What renderInWorkers will use for these options: "bwrap" or "rlimits".
+// Resolves Sandbox::Auto by trying bwrap once per process, and then prints
+// "bubblewrap not available: student code runs with rlimits only" to stderr.
+// Throws std::runtime_error for Sandbox::Bwrap when bwrap does not work.
+std::string isolationFor(const WorkerOptions& options);
+
+// The address-space limit per scene: max(8 GiB, 4 GiB + 128 MiB per CPU).
+// A 512x512 scene needs about 1.5 GiB on 2 CPUs, 3 GiB with 32 llvmpipe threads.
+std::uint64_t defaultAddressSpaceLimit();
 
 }  // namespace shadelab::grader

@@ -1,0 +1,48 @@
+// Internals shared by worker.cpp (the fork-per-scene engine) and sandbox.cpp
+// (bubblewrap and the hidden `shadelab __render-worker` subcommand).
+#pragma once
+
+#include "shadelab/grader/worker.h"
+
+#include <sys/types.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace shadelab::grader::detail {
+
+struct ForkOptions {
+  // Scene slot k runs as user and group uid_base + k (0 = keep the grader's
+  // user; set only when the grader is root, and ignored for trusted code). Unique per grading run, so that every process a scene
+  // leaves behind can be found and killed, and RLIMIT_NPROC counts per scene.
+  std::uint32_t uid_base = 0;
+  // The shader cache each untrusted slot starts from (a private copy);
+  // empty: none (Mesa compiles every shader).
+  std::filesystem::path mesa_cache_seed;
+};
+
+// Forks one child per scene (at most options.jobs at once), each with rlimits.
+std::vector<WorkerResult> renderForked(const std::vector<const Scene*>& scenes, const WorkerOptions& options,
+                                       const ForkOptions& fork_options);
+
+// The users scene slots run as when the grader process `owner` is root.
+std::uint32_t uidBaseFor(pid_t owner);
+
+// Where Mesa keeps this user's shader cache (MESA_SHADER_CACHE_DIR, XDG_CACHE_HOME
+// or ~/.cache, + mesa_shader_cache); empty when disabled or absent.
+std::filesystem::path mesaShaderCache();
+
+// Results travel from the sandboxed worker to the trusted parent as one blob.
+std::string encodeResults(const std::vector<WorkerResult>& results);
+// Throws std::runtime_error when the blob is truncated or does not hold `count` results.
+std::vector<WorkerResult> decodeResults(const std::string& blob, std::size_t count);
+
+// renderInWorkers with Sandbox::Bwrap: one sandboxed worker for the whole run.
+std::vector<WorkerResult> renderInSandbox(const std::vector<const Scene*>& scenes, const WorkerOptions& options);
+
+// Whether `bwrap` runs here with the flags renderInSandbox uses; `why` says why not.
+bool bwrapWorks(std::string& why);
+
+}  // namespace shadelab::grader::detail
