@@ -477,8 +477,26 @@ TEST_F(ViewerTest, KeysMouseAndTheShininessSliderDriveTheWindow) {
   waitFor("the orbited camera", [&](const json& j) { return j.at("camera").at("eye") != eye && j.at("edited").get<bool>(); });
   input.key(0x72);  // R
   waitFor("the camera reset", [&](const json& j) { return j.at("camera").at("eye") == eye && !j.at("edited").get<bool>(); });
+  const json target = st.at("camera").at("target");
+  input.button(3, true);  // a right drag pans: the target moves with the eye
+  for (int y = 310; y <= 350; y += 10) input.move(200, y);
+  input.button(3, false);
+  waitFor("the panned camera", [&](const json& j) { return j.at("camera").at("target") != target; });
+  input.key(0x72);
+  waitFor("the camera reset", [&](const json& j) { return j.at("camera").at("eye") == eye; });
+  input.button(4, true);  // the wheel, one step up: closer
+  input.button(4, false);
+  const json zoomed = waitFor("the zoomed camera", [&](const json& j) { return j.at("camera").at("eye") != eye; });
+  EXPECT_LT(zoomed.at("camera").at("eye").at(2).get<double>(), eye.at(2).get<double>()) << "the wheel moves closer";
+  input.key(0x72);
+  waitFor("the camera reset", [&](const json& j) { return j.at("camera").at("eye") == eye; });
 
-  st = readStatus(status_file);  // the panel as it is now
+  // The panel as it is now: nothing left to render, and two frames drawn since the
+  // last render (the score's lines above the slider change with the state).
+  st = waitFor("an idle frame with the score", [](const json& j) {
+    return j.at("comparison").is_object() && !j.at("pending_render").get<bool>() &&
+           j.at("frame").get<long>() > j.at("rendered_frame").get<long>() + 1;
+  });
   const json slider = st.at("widgets").at("shininess");
   ASSERT_GT(slider.at("width").get<double>(), 0) << st.dump(2);
   const int sx = int(slider.at("x").get<double>() + 0.1 * slider.at("width").get<double>());

@@ -63,6 +63,7 @@ int main(int argc, char** argv) {
   app.add_option("--window", size, "window size W H (default: fits the scene and the panel)");
   bool no_watch = false;
   app.add_flag("--no-watch", no_watch, "do not rebuild when your sources change");
+  app.add_flag("--rebuild", o.rebuild, "build your module at start-up even if it looks up to date");
   app.add_option("--screenshot", o.screenshot,
                  "write a PNG of the window once it is idle (after --frames frames), then quit");
   app.add_option("--screenshot-dir", o.screenshot_dir, "where the S key writes its screenshots (default: here)");

@@ -220,6 +220,8 @@ class Viewer {
   double last_render_ms_ = 0;
   int frames_after_edit_ = -1;  // frames drawn since a scripted --then-set edit
   long frame_ = 0, rendered_frame_ = -1, edited_frame_ = -1;  // for the status file
+  long clicks_ = 0;                                           // left clicks seen, and where the last was
+  ImVec2 last_click_{0, 0};
   float shininess_widget_[4] = {0, 0, 0, 0};                 // the first shininess slider: x, y, w, h
   std::string last_status_;
   Clock::time_point started_ = Clock::now();
@@ -361,12 +363,12 @@ void Viewer::startStudentImplementation() {
   }
   BuildSetup setup = buildSetupFor(o_.root, o_.build_dir);
   watcher_ = std::make_unique<SourceWatcher>(o_.root);
-  bool build_now = setup.kind == BuildSetup::Kind::Direct;
+  bool build_now = setup.kind == BuildSetup::Kind::Direct || o_.rebuild;
   std::error_code error;
   if (setup.kind == BuildSetup::Kind::CMake) {
     if (!fs::exists(setup.module, error) || fs::last_write_time(setup.module, error) < watcher_->newest())
       build_now = true;
-    else
+    else if (!build_now)
       loadStudentModule(setup.module);
   }
   builder_ = std::make_unique<ModuleBuilder>(std::move(setup));
@@ -575,6 +577,10 @@ void Viewer::handleInput() {
     }
   }
 
+  if (ImGui::IsMouseClicked(0)) {
+    ++clicks_;
+    last_click_ = io.MousePos;
+  }
   // Keys pressed since the last frame, even if already released (a quick tap
   // during a slow render would be lost in ImGui's key-down state).
   std::vector<int> keys;
@@ -1032,6 +1038,8 @@ nlohmann::json Viewer::status() const {
     const Camera& c = s.edited.camera;
     out["camera"] = {{"eye", {c.eye.x, c.eye.y, c.eye.z}}, {"target", {c.target.x, c.target.y, c.target.z}}};
   }
+  out["clicks"] = {{"count", clicks_}, {"x", last_click_.x}, {"y", last_click_.y}};
+  out["pending_render"] = dirty_actual_ || dirty_expected_;  // the next frame renders
   // Where widgets are, for tests that drive the window with synthetic input.
   out["widgets"] = {{"shininess",
                      {{"x", shininess_widget_[0]}, {"y", shininess_widget_[1]},

@@ -25,6 +25,7 @@ struct ViewerOptions {
   int scale = 0;  // display zoom of the rendered image; 0: the largest integer that fits (at most 4)
   int window_width = 0, window_height = 0;  // 0: fit the scenes and the panel
   bool watch = true;                        // rebuild when the student's sources change
+  bool rebuild = false;                     // build the student's module at start-up, even if up to date
 
   // Scripted use: take a screenshot of the window after `frames` frames once the
   // viewer is idle (no build running, nothing left to render), then quit.
