@@ -217,6 +217,7 @@ class Viewer {
   // timing
   std::deque<double> frame_ms_;
   std::vector<double> all_frame_ms_, all_render_ms_;
+  std::vector<double> all_scene_ms_;  // renderScene's own time: drawing, shading, read-back
   double last_render_ms_ = 0;
   int frames_after_edit_ = -1;  // frames drawn since a scripted --then-set edit
   long frame_ = 0, rendered_frame_ = -1, edited_frame_ = -1;  // for the status file
@@ -442,6 +443,7 @@ void Viewer::renderIfNeeded() {
     const Implementation* impl = shownImplementation();
     if (impl != nullptr) {
       actual_ = renderWith(s.edited, *impl);
+      if (actual_.image) all_scene_ms_.push_back(actual_.milliseconds);
     } else {
       actual_ = {};
       actual_.error = !student_error_.empty() ? student_error_
@@ -1178,6 +1180,7 @@ int Viewer::run() {
     nlohmann::json stats;
     stats["frames_with_render_ms"] = all_frame_ms_;
     stats["render_ms"] = all_render_ms_;
+    stats["scene_render_ms"] = all_scene_ms_;
     std::vector<double> sorted = all_frame_ms_;
     std::sort(sorted.begin(), sorted.end());
     if (!sorted.empty()) {
