@@ -236,7 +236,7 @@ Viewer::~Viewer() {
     heat_tex_.destroy(gl_);
     imgui_renderer_.reset();
     if (imgui_glfw_) ImGui_ImplGlfw_Shutdown();
-    ImGui::DestroyContext();
+    if (ImGui::GetCurrentContext() != nullptr) ImGui::DestroyContext();
     glfwMakeContextCurrent(nullptr);
     glfwDestroyWindow(window_);
   }
