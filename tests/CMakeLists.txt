@@ -3,14 +3,17 @@ include(GoogleTest)
 # shadelab_add_test(NAME SOURCES... [LABELS l...]) — one GoogleTest binary,
 # each case registered with ctest (with a timeout) under the given labels.
 function(shadelab_add_test name)
-  cmake_parse_arguments(ARG "" "" "LABELS;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT" "LABELS;LIBS" ${ARGN})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 120)
+  endif()
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE GTest::gtest_main shadelab::warnings ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE
     SHADELAB_SOURCE_ROOT="${SHADELAB_SOURCE_ROOT}"
     SHADELAB_BUILD_DIR="${CMAKE_BINARY_DIR}")
   gtest_discover_tests(${name}
-    PROPERTIES TIMEOUT 120 LABELS "${ARG_LABELS}"
+    PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}"
     DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -68,7 +71,11 @@ shadelab_add_test(cli_tests
   e2e/cli_test.cpp
   LABELS e2e
   LIBS shadelab::framework)
-add_dependencies(cli_tests shadelab hostile_color)
+# Exercise-01 functions that crash and hang the unit-test program itself.
+shadelab_add_implementation(hostile_units modules/hostile_units.cpp
+  "${PROJECT_SOURCE_DIR}/exercises/02_lighting/lighting.cpp"
+  "${PROJECT_SOURCE_DIR}/exercises/03_texture/texture.cpp")
+add_dependencies(cli_tests shadelab hostile_color hostile_units)
 
 if(TARGET shadelab_solutions)
   shadelab_add_test(mistakes_tests
@@ -110,3 +117,78 @@ shadelab_add_test(grader_tests
   LABELS grader
   LIBS shadelab::grader)
 add_subdirectory(viewer)
+
+# The report folder, its HTML page opened in headless Chromium.
+if(TARGET shadelab_solutions)
+  shadelab_add_test(report_tests
+    e2e/report_test.cpp
+    LABELS e2e
+    LIBS shadelab::framework)
+  add_dependencies(report_tests shadelab shadelab_mistakes)
+endif()
+
+# The hostile corpus (docs/isolation.md): one module per attack, built from
+# modules/hostile.cpp with SHADELAB_HOSTILE_<CASE>; exercises 02 and 03 are the
+# reference solutions (the stubs in a student kit), compiled once for all.
+if(TARGET shadelab_solutions)
+  set(_hostile_rest "${PROJECT_SOURCE_DIR}/solutions/02_lighting/lighting.cpp"
+                    "${PROJECT_SOURCE_DIR}/solutions/03_texture/texture.cpp")
+else()
+  set(_hostile_rest "${PROJECT_SOURCE_DIR}/exercises/02_lighting/lighting.cpp"
+                    "${PROJECT_SOURCE_DIR}/exercises/03_texture/texture.cpp")
+endif()
+add_library(hostile_common OBJECT ${_hostile_rest} ${SHADELAB_MODULE_ENTRY_SOURCES})
+target_link_libraries(hostile_common PRIVATE shadelab::api shadelab::warnings)
+set_target_properties(hostile_common PROPERTIES CXX_VISIBILITY_PRESET hidden)
+set(SHADELAB_HOSTILE_CASES loop segfault abort stack_overflow alloc_100gb fork_bomb write_outside
+    read_reference network print_gigabytes exit_early nan gl_state)
+set(_hostile_modules)
+foreach(case IN LISTS SHADELAB_HOSTILE_CASES)
+  string(TOUPPER "${case}" _upper)
+  add_library(hostile_${case} MODULE modules/hostile.cpp $<TARGET_OBJECTS:hostile_common>)
+  target_link_libraries(hostile_${case} PRIVATE shadelab::api shadelab::warnings)
+  target_compile_definitions(hostile_${case} PRIVATE SHADELAB_HOSTILE_${_upper}
+    SHADELAB_SOURCE_ROOT="${SHADELAB_SOURCE_ROOT}" SHADELAB_BUILD_DIR="${CMAKE_BINARY_DIR}")
+  set_target_properties(hostile_${case} PROPERTIES
+    PREFIX "" OUTPUT_NAME "hostile_${case}"
+    LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/modules"
+    CXX_VISIBILITY_PRESET hidden)
+  list(APPEND _hostile_modules hostile_${case})
+endforeach()
+
+shadelab_add_test(hostile_tests
+  e2e/hostile_test.cpp
+  LABELS e2e
+  LIBS shadelab::framework)
+add_dependencies(hostile_tests shadelab ${_hostile_modules})
+if(TARGET shadelab_solutions)
+  add_dependencies(hostile_tests shadelab_solutions)
+endif()
+
+# The term and mistake images (refs/terms, refs/mistakes) agree with the
+# solutions: hundreds of renders each, so one CLI call per kind.
+if(TARGET shadelab_solutions)
+  foreach(kind IN ITEMS terms mistakes)
+    add_test(NAME refs.check_${kind} COMMAND shadelab refs check --only ${kind})
+    set_tests_properties(refs.check_${kind} PROPERTIES LABELS e2e TIMEOUT 600)
+  endforeach()
+endif()
+
+# Batch grading end to end: a small class with good, stub, buggy, broken and
+# hostile submissions; a killed and resumed run; shards and their merge.
+if(TARGET shadelab_solutions)
+  shadelab_add_test(batch_tests
+    e2e/batch_test.cpp
+    LABELS e2e
+    TIMEOUT 600
+    LIBS shadelab::framework)
+  add_dependencies(batch_tests shadelab shadelab_exercises ex01_unit_tests ex02_unit_tests ex03_unit_tests)
+endif()
+
+# The student kit (shadelab kit) builds and passes its own tests on its own.
+# Only meaningful in the instructor's repository: a kit does not test itself.
+if(TARGET shadelab_solutions)
+  add_test(NAME kit.builds_and_passes_its_own_tests
+    COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/kit/check_kit.sh" $<TARGET_FILE:shadelab> "${PROJECT_SOURCE_DIR}")
+  set_tests_properties(kit.builds_and_passes_its_own_tests PROPERTIES LABELS kit TIMEOUT 3000)
+endif()

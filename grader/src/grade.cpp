@@ -27,6 +27,8 @@ const char* toString(Status status) {
 bool GradeRun::allPassed() const {
   for (const auto& s : scenes)
     if (s.status != Status::Pass && s.status != Status::Warn) return false;
+  for (const auto& g : unit_groups)
+    if (g.status != "pass") return false;
   return !scenes.empty();
 }
 
@@ -49,9 +51,10 @@ void writeImages(SceneGrade& g, const Image& actual, const Image* expected, cons
   const fs::path base = report_dir / g.entry.exercise / g.entry.name;
   g.files["actual"] = base.string() + ".actual.png";
   writeImage(g.files["actual"], actual);
-  if (expected == nullptr || g.status == Status::Pass) return;
+  if (expected == nullptr) return;
   g.files["expected"] = base.string() + ".expected.png";
   writeImage(g.files["expected"], *expected);
+  if (g.status == Status::Pass) return;
   g.files["difference"] = base.string() + ".difference.png";
   writeImage(g.files["difference"], differenceImage(actual, *expected));
   g.files["heatmap"] = base.string() + ".heatmap.png";
@@ -72,12 +75,73 @@ void score(SceneGrade& g) {
   }
 }
 
+// The student's render of each lighting term of the failing lit scenes, in one
+// more round of workers, against the stored term references.
+void breakDownTerms(std::vector<SceneGrade>& grades, const std::vector<Scene>& scenes, const GradeOptions& options) {
+  std::vector<Scene> variants;
+  std::vector<std::pair<std::size_t, Term>> owner;
+  for (std::size_t i = 0; i < grades.size(); ++i)
+    if (grades[i].status == Status::Fail && hasTermBreakdown(scenes[i]))
+      for (Term t : kTerms) {
+        variants.push_back(isolateTerm(scenes[i], t));
+        owner.emplace_back(i, t);
+      }
+  if (variants.empty()) return;
+  std::vector<const Scene*> pointers;
+  for (const auto& v : variants) pointers.push_back(&v);
+  const auto rendered = renderInWorkers(pointers, options.workers);
+  for (std::size_t k = 0; k < variants.size(); ++k) {
+    SceneGrade& g = grades[owner[k].first];
+    TermCheck check;
+    check.term = owner[k].second;
+    const fs::path reference = termReference(g.entry, check.term);
+    const WorkerResult& r = rendered[k];
+    if (r.outcome != Outcome::Rendered) {
+      check.message = std::string(toString(r.outcome)) + ": " + r.message;
+    } else if (!fs::exists(reference)) {
+      check.message = "no term reference " + reference.string() + "; run `shadelab refs update --only terms`";
+    } else {
+      const Image expected = readImage(reference);
+      const Comparison c = compareImages(r.render.image, expected, g.tolerance);
+      check.rendered = true;
+      check.matches = c.passed;
+      check.failing_fraction = c.failing_fraction;
+      check.max_error = c.matched_max_error;
+      check.message = c.passed ? "matches" : c.reason;
+      if (!options.report_dir.empty()) {
+        const std::string base = (options.report_dir / g.entry.exercise / g.entry.name).string() + "." + toString(check.term);
+        g.files[std::string(toString(check.term)) + ".actual"] = base + ".actual.png";
+        writeImage(base + ".actual.png", r.render.image);
+        g.files[std::string(toString(check.term)) + ".expected"] = base + ".expected.png";
+        writeImage(base + ".expected.png", expected);
+      }
+    }
+    g.terms.push_back(std::move(check));
+  }
+}
+
+// One line for the table: which terms differ.
+std::string termSummary(const std::vector<TermCheck>& terms) {
+  std::string wrong, right;
+  for (const auto& t : terms) {
+    if (!t.rendered) continue;
+    std::string& list = t.matches ? right : wrong;
+    list += (list.empty() ? "" : ", ") + std::string(toString(t.term));
+  }
+  if (wrong.empty() && right.empty()) return "";
+  if (wrong.empty()) return "each term alone matches (" + right + "): the error is in how they are combined";
+  return "wrong term" + std::string(wrong.find(',') == std::string::npos ? ": " : "s: ") + wrong +
+         (right.empty() ? "" : "; right: " + right);
+}
+
 }  // namespace
 
 GradeRun grade(const GradeOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   GradeRun run;
   run.implementation = options.implementation;
+  run.held_out_included = options.include_held_out;
+  run.isolation = isolationFor(options.workers);
   const auto entries = filterScenes(discoverScenes(options.root, options.include_held_out), options.patterns);
   std::vector<Scene> scenes;
   for (const auto& e : entries) scenes.push_back(loadScene(e.file));  // a bad scene stops here, before any render
@@ -109,6 +173,7 @@ GradeRun grade(const GradeOptions& options) {
         expected = readImage(g.entry.reference);
         g.comparison = compareImages(r.render.image, *expected, g.tolerance);
         score(g);
+        if (g.status == Status::Fail) g.mistake = closestMistake(r.render.image, g.comparison, g.entry, g.tolerance);
       }
       if (!options.report_dir.empty()) writeImages(g, r.render.image, expected ? &*expected : nullptr, options.report_dir);
     }
@@ -116,6 +181,13 @@ GradeRun grade(const GradeOptions& options) {
     run.max_points += g.max_points;
     run.scenes.push_back(std::move(g));
   }
+  breakDownTerms(run.scenes, scenes, options);
+  if (!options.unit_tests_dir.empty()) {
+    run.unit_groups = runUnitTests({options.unit_tests_dir, options.workers.module, options.root});
+    for (const auto& g : run.unit_groups) run.points += g.points, run.max_points += g.max_points;
+  }
+  for (auto& g : run.scenes)
+    if (const std::string terms = termSummary(g.terms); !terms.empty()) g.message += "; " + terms;
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return run;
 }

@@ -4,12 +4,17 @@
 #include "shadelab/grader/grade.h"
 #include "shadelab/grader/refs.h"
 #include "shadelab/grader/report.h"
+#include "shadelab/grader/sweep.h"
+#include "shadelab/grader/batch.h"
+#include "shadelab/grader/kit.h"
 #include "shadelab/atomic_file.h"
 
 #include <CLI/CLI.hpp>
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
@@ -42,9 +47,12 @@ struct Common {
   std::string impl = "exercises";
   int jobs = std::max(1u, std::thread::hardware_concurrency());
   double timeout = 20;
+  std::string sandbox = "auto";  // docs/isolation.md
 
   WorkerOptions workers(const std::string& implementation) const {
-    return {resolveImplementation(implementation, executableDir() / "modules"), jobs, timeout};
+    return {resolveImplementation(implementation, executableDir() / "modules"), jobs, timeout,
+            sandbox == "bwrap" ? Sandbox::Bwrap : sandbox == "none" ? Sandbox::None : Sandbox::Auto, root,
+            implementation == "solutions"};
   }
 };
 
@@ -55,6 +63,10 @@ void addWorkers(CLI::App* cmd, Common& c) {
   cmd->add_option("--jobs,-j", c.jobs, "scenes rendered at once")->capture_default_str()->check(CLI::PositiveNumber);
   cmd->add_option("--timeout", c.timeout, "seconds a scene may take before it is stopped")
       ->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--sandbox", c.sandbox,
+                  "isolation of student code: bwrap (bubblewrap + rlimits), none (rlimits only) or auto "
+                  "(bwrap when it works; the solutions run without it)")
+      ->capture_default_str()->check(CLI::IsMember({"auto", "bwrap", "none"}));
 }
 void addImpl(CLI::App* cmd, Common& c) {
   cmd->add_option("--impl", c.impl, "exercises (yours), solutions (the reference) or a path to a module .so")
@@ -106,8 +118,9 @@ int renderCommand(const Common& c, const std::string& scene_arg, const std::stri
 }
 
 int gradeCommand(const Common& c, const std::vector<std::string>& patterns, const std::string& report,
-                 const std::string& json, bool held_out) {
-  GradeOptions options{c.root, c.impl, c.workers(c.impl), patterns, held_out, report};
+                 const std::string& json, bool held_out, bool unit_tests) {
+  GradeOptions options{c.root, c.impl, c.workers(c.impl), patterns, held_out, report, {}};
+  if (unit_tests) options.unit_tests_dir = executableDir() / "tests";
   const GradeRun run = grade(options);
   if (run.scenes.empty()) {
     std::cerr << "no scene matches";
@@ -117,8 +130,9 @@ int gradeCommand(const Common& c, const std::vector<std::string>& patterns, cons
   }
   printTable(run, std::cout);
   if (!report.empty()) {
-    writeJsonReport(run, fs::path(report) / "report.json");
-    std::cout << "report: " << (fs::path(report) / "report.json").string() << "\n";
+    writeReportFolder(run, report);
+    std::cout << "report: " << (fs::path(report) / "index.html").string() << " (and results.json, junit.xml, "
+              << "gradescope.json)\n";
   }
   if (!json.empty()) writeJsonReport(run, json);
   return run.allPassed() ? 0 : 1;
@@ -158,12 +172,34 @@ int compareCommand(const Common& c, const std::string& actual_file, const std::s
   return r.passed ? 0 : 1;
 }
 
+int sweepCommand(const Common& c, const std::string& scene_arg, const std::string& out_dir) {
+  const Scene scene = loadScene(findScene(c, scene_arg));
+  SweepOptions options;
+  options.workers = c.workers(c.impl);
+  const SweepResult result = sweep(scene, options);
+  printSweep(result, std::cout);
+  if (!out_dir.empty()) {
+    writeSweep(result, out_dir);
+    std::cout << "wrote " << (fs::path(out_dir) / "sweep.svg").string() << ", sweep.csv and sweep.json\n";
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  // `shadelab view ...` is the viewer, a program of its own (it links GLFW and ImGui).
+  if (argc > 1 && std::strcmp(argv[1], "view") == 0) {
+    const std::string viewer = (executableDir() / "shadelab-view").string();
+    argv[1] = const_cast<char*>(viewer.c_str());
+    execv(viewer.c_str(), argv + 1);
+    std::cerr << "error: cannot start " << viewer << ": " << std::strerror(errno) << " (build the target shadelab-view)\n";
+    return 2;
+  }
   enableHugePageMalloc(argv);
   CLI::App app{"shadelab: color, lighting and texture exercises with automated grading"};
   app.require_subcommand(1);
+  app.footer("shadelab view [SCENE...]: the interactive viewer (docs/viewer.md)");
   Common common;
 
   auto* list = app.add_subcommand("list", "exercises and scenes, their points and the functions each needs");
@@ -183,11 +219,13 @@ int main(int argc, char** argv) {
   auto* grade_cmd = app.add_subcommand("grade", "render every scene, compare with its reference, score it");
   std::vector<std::string> patterns;
   std::string report_dir, json_file;
-  bool held_out = false;
+  bool held_out = false, unit_tests = false;
   grade_cmd->add_option("--scenes", patterns, "only scenes whose id, exercise or name matches (shell patterns)");
-  grade_cmd->add_option("--report", report_dir, "folder for report.json and the images");
+  grade_cmd->add_option("--report", report_dir,
+                        "folder for index.html, results.json, junit.xml, gradescope.json and the images");
   grade_cmd->add_option("--json", json_file, "also write the JSON record here");
   grade_cmd->add_flag("--held-out", held_out, "include held-out scenes (instructors)");
+  grade_cmd->add_flag("--unit-tests", unit_tests, "also run the exercises' unit tests: one point per task's group");
   addImpl(grade_cmd, common);
   addRoot(grade_cmd, common);
   addWorkers(grade_cmd, common);
@@ -200,13 +238,47 @@ int main(int argc, char** argv) {
   compare->add_option("--json", compare_json, "also write the result as JSON");
   addRoot(compare, common);
 
+  auto* sweep_cmd = app.add_subcommand("sweep", "error against render time over tessellation, pipeline and supersampling");
+  std::string sweep_scene, sweep_out;
+  sweep_cmd->add_option("scene", sweep_scene, "a lit scene with a sphere, file or id")->required();
+  sweep_cmd->add_option("--out", sweep_out, "folder for sweep.csv, sweep.json and sweep.svg (the chart)");
+  addImpl(sweep_cmd, common);
+  addRoot(sweep_cmd, common);
+  addWorkers(sweep_cmd, common);
+
+  auto* batch_cmd = app.add_subcommand("batch", "grade a class: every submission in a folder (docs/batch.md)");
+  std::string batch_submissions, batch_out, batch_shard = "1/1";
+  bool batch_no_unit_tests = false;
+  batch_cmd->add_option("submissions", batch_submissions, "folder of submissions: folders, .zip or .tar.gz")
+      ->check(CLI::ExistingDirectory);
+  batch_cmd->add_option("--out", batch_out, "folder for the gradebook, records and feedback");
+  batch_cmd->add_option("--shard", batch_shard, "grade the i-th of n deterministic parts of the class, e.g. 2/8")
+      ->capture_default_str();
+  batch_cmd->add_flag("--no-unit-tests", batch_no_unit_tests, "grade scenes only");
+  std::vector<std::string> batch_patterns;
+  batch_cmd->add_option("--scenes", batch_patterns, "only these scenes (shell patterns), e.g. '01_*'");
+  addRoot(batch_cmd, common);
+  addWorkers(batch_cmd, common);
+  auto* batch_merge = batch_cmd->add_subcommand("merge", "join the --out folders of several shards");
+  std::vector<std::string> merge_shards;
+  std::string merge_out;
+  batch_merge->add_option("shards", merge_shards, "the shards' --out folders")->required()->check(CLI::ExistingDirectory);
+  batch_merge->add_option("--out", merge_out, "the merged folder")->required();
+
+  auto* kit_cmd = app.add_subcommand("kit", "write the student kit: the repository without solutions/");
+  std::string kit_out;
+  kit_cmd->add_option("out", kit_out, "a new folder")->required();
+  addRoot(kit_cmd, common);
+
   auto* refs = app.add_subcommand("refs", "reference images, made from the solutions");
   refs->require_subcommand(1);
-  std::vector<std::string> refs_patterns;
+  std::vector<std::string> refs_patterns, refs_kinds;
   auto* refs_update = refs->add_subcommand("update", "regenerate references from the solutions");
   auto* refs_check = refs->add_subcommand("check", "fail when a stored reference and the solutions disagree");
   for (auto* cmd : {refs_update, refs_check}) {
     cmd->add_option("--scenes", refs_patterns, "only these scenes (shell patterns)");
+    cmd->add_option("--only", refs_kinds, "only these kinds of image (default: all)")
+        ->check(CLI::IsMember({"references", "terms", "mistakes"}));
     addRoot(cmd, common);
     addWorkers(cmd, common);
   }
@@ -222,9 +294,28 @@ int main(int argc, char** argv) {
     requestedGlBackend();  // an unknown SHADELAB_GL is a usage error, before any work
     if (*list) return listCommand(common, list_json, list_held_out);
     if (*render) return renderCommand(common, render_scene, render_out);
-    if (*grade_cmd) return gradeCommand(common, patterns, report_dir, json_file, held_out);
+    if (*grade_cmd) return gradeCommand(common, patterns, report_dir, json_file, held_out, unit_tests);
+    if (*sweep_cmd) return sweepCommand(common, sweep_scene, sweep_out);
+    if (*batch_merge) {
+      std::vector<fs::path> shards(merge_shards.begin(), merge_shards.end());
+      return mergeBatches(shards, merge_out, std::cout);
+    }
+    if (*batch_cmd) {
+      if (batch_submissions.empty() || batch_out.empty()) {
+        std::cerr << "batch needs SUBMISSIONS and --out DIR (or: batch merge SHARD... --out DIR)\n";
+        return 2;
+      }
+      BatchOptions options{common.root, batch_submissions, batch_out, executableDir(), common.workers("exercises"),
+                           parseShard(batch_shard), !batch_no_unit_tests, batch_patterns};
+      return runBatch(options, std::cout);
+    }
+    if (*kit_cmd) return writeKit(common.root, kit_out, std::cout);
     if (*compare) return compareCommand(common, compare_actual, compare_expected, compare_scene, compare_json);
-    RefsOptions options{common.root, common.workers("solutions"), refs_patterns};
+    const auto kind = [&](const char* k) {
+      return refs_kinds.empty() || std::find(refs_kinds.begin(), refs_kinds.end(), k) != refs_kinds.end();
+    };
+    RefsOptions options{common.root, common.workers("solutions"), executableDir() / "modules", refs_patterns,
+                        {kind("references"), kind("terms"), kind("mistakes")}};
     if (*refs_update) return updateReferences(options, std::cout);
     if (*refs_check) return checkReferences(options, std::cout);
   } catch (const SceneError& e) {

@@ -2,6 +2,10 @@
 
 #include "shadelab/grader/catalogue.h"
 #include "shadelab/grader/compare.h"
+#include "shadelab/grader/mistakes.h"
+#include "shadelab/grader/terms.h"
+
+#include <functional>
 
 namespace shadelab::grader {
 
@@ -13,66 +17,168 @@ constexpr const char* kRendererKey = "shadelab:renderer";
 
 std::string stamp(const GlInfo& gl) { return gl.renderer + " | GL " + gl.version + " | " + gl.backend; }
 
-// Renders every selected scene (public and held-out) with the solutions and
-// calls use(entry, scene, result) for each that rendered; use returns false for
-// a failure. Prints one line per scene and a summary; returns the exit code.
-template <typename Use>
-int forEachRendered(const RefsOptions& options, std::ostream& out, const char* summary, Use use) {
-  const auto entries = filterScenes(discoverScenes(options.root, /*include_held_out=*/true), options.patterns);
+// One image to make or check: a scene (or a variant of it), the module that
+// renders it and the file it belongs in.
+struct Job {
+  const SceneEntry* entry;
+  Scene scene;
+  fs::path module, file;
+  std::string label;  // for the output, e.g. "02_lighting/spot_gl [specular]"
+  ImageMetadata metadata;
+};
+
+struct Selection {
+  std::vector<SceneEntry> entries;
   std::vector<Scene> scenes;
-  for (const auto& e : entries) scenes.push_back(loadScene(e.file));
-  std::vector<const Scene*> pointers;
-  for (const auto& s : scenes) pointers.push_back(&s);
-  const auto results = renderInWorkers(pointers, options.workers);
+};
+
+Selection select(const RefsOptions& options) {
+  Selection s;
+  s.entries = filterScenes(discoverScenes(options.root, /*include_held_out=*/true), options.patterns);
+  for (const auto& e : s.entries) s.scenes.push_back(loadScene(e.file));
+  return s;
+}
+
+// Renders the jobs, grouped by module (one worker pool each), and calls
+// use(job, result) in job order; returns the number of failures.
+std::size_t renderJobs(const std::vector<Job>& jobs, const WorkerOptions& workers, std::ostream& out,
+                       const std::function<bool(const Job&, const WorkerResult&)>& use) {
   std::size_t failures = 0;
-  for (std::size_t i = 0; i < entries.size(); ++i) {
-    const WorkerResult& w = results[i];
-    if (w.outcome != Outcome::Rendered) {
-      out << entries[i].id() << ": FAIL: the solutions gave " << toString(w.outcome) << ": " << w.message << "\n";
-      ++failures;
-    } else if (!use(entries[i], scenes[i], w)) {
-      ++failures;
+  for (std::size_t begin = 0; begin < jobs.size();) {
+    std::size_t end = begin;
+    std::vector<const Scene*> scenes;
+    while (end < jobs.size() && jobs[end].module == jobs[begin].module) scenes.push_back(&jobs[end++].scene);
+    WorkerOptions options = workers;
+    options.module = jobs[begin].module;
+    const auto results = renderInWorkers(scenes, options);
+    for (std::size_t i = begin; i < end; ++i) {
+      const WorkerResult& r = results[i - begin];
+      if (r.outcome != Outcome::Rendered) {
+        out << jobs[i].label << ": FAIL: " << toString(r.outcome) << ": " << r.message << "\n";
+        ++failures;
+      } else if (!use(jobs[i], r)) {
+        ++failures;
+      }
     }
+    begin = end;
   }
-  out << entries.size() - failures << "/" << entries.size() << " " << summary << "\n";
-  return failures == 0 ? 0 : 1;
+  return failures;
+}
+
+std::vector<Job> referenceJobs(const Selection& s, const RefsOptions& options, bool include_terms, bool include_references) {
+  std::vector<Job> jobs;
+  for (std::size_t i = 0; i < s.entries.size(); ++i) {
+    const SceneEntry& e = s.entries[i];
+    if (include_references)
+      jobs.push_back({&e, s.scenes[i], options.workers.module, e.reference, e.id(), {{"shadelab:scene", e.id()}}});
+    if (include_terms && hasTermBreakdown(s.scenes[i]))
+      for (Term t : kTerms)
+        jobs.push_back({&e, isolateTerm(s.scenes[i], t), options.workers.module, termReference(e, t),
+                        e.id() + " [" + toString(t) + "]", {{"shadelab:scene", e.id()}, {"shadelab:term", toString(t)}}});
+  }
+  return jobs;
+}
+
+fs::path mistakeModule(const RefsOptions& options, const std::string& name) {
+  return options.modules_dir / ("shadelab_mistake_" + name + ".so");
+}
+
+void removeIfPresent(const fs::path& file) {
+  std::error_code error;
+  fs::remove(file, error);
+}
+
+// Bit-exact against the renderer that made it; another renderer (another
+// Mesa, a GPU driver) may round differently, within the scene's tolerance.
+bool agrees(const Job& job, const WorkerResult& w, std::ostream& out) {
+  if (!fs::exists(job.file)) {
+    out << job.label << ": FAIL: no reference " << job.file.string() << " (run `shadelab refs update`)\n";
+    return false;
+  }
+  const auto metadata = readImageMetadata(job.file);
+  const auto made_by = metadata.count(kRendererKey) ? metadata.at(kRendererKey) : std::string("unknown");
+  const bool same_renderer = made_by == stamp(w.render.gl);
+  Tolerance tolerance = job.scene.grading.tolerance;
+  if (same_renderer) tolerance.channel_threshold = 0, tolerance.position_tolerance = 0, tolerance.max_failing_fraction = 0;
+  const Comparison c = compareImages(w.render.image, readImage(job.file), tolerance);
+  if (!c.passed) {
+    out << job.label << ": FAIL: the solutions no longer reproduce " << job.file.string() << " (max error "
+        << c.max_error << "/255, " << c.failing_pixels << " pixels over " << tolerance.channel_threshold << "/255)\n";
+    return false;
+  }
+  out << job.label << ": ok"
+      << (same_renderer ? " (bit-exact)" : " (within the scene's tolerance: made by " + made_by + ")") << "\n";
+  return true;
 }
 
 }  // namespace
 
 int updateReferences(const RefsOptions& options, std::ostream& out) {
-  return forEachRendered(options, out, "references written", [&](const SceneEntry& e, const Scene&, const WorkerResult& w) {
-    writeImage(e.reference, w.render.image, PixelDepth::UInt8,
-               {{kRendererKey, stamp(w.render.gl)}, {"shadelab:scene", e.id()}});
-    out << e.id() << ": wrote " << e.reference.string() << "\n";
+  const Selection s = select(options);
+  std::size_t written = 0;
+  const auto write = [&](const Job& job, const WorkerResult& w) {
+    ImageMetadata metadata = job.metadata;
+    metadata[kRendererKey] = stamp(w.render.gl);
+    fs::create_directories(job.file.parent_path());
+    writeImage(job.file, w.render.image, PixelDepth::UInt8, metadata);
+    out << job.label << ": wrote " << job.file.string() << "\n";
+    ++written;
     return true;
-  });
+  };
+  // Term images of scenes that are no longer lit would mislead: remove them first.
+  if (options.kinds.terms)
+    for (const auto& e : s.entries)
+      for (Term t : kTerms) removeIfPresent(termReference(e, t));
+  std::size_t failures =
+      renderJobs(referenceJobs(s, options, options.kinds.terms, options.kinds.references), options.workers, out, write);
+
+  if (options.kinds.mistakes) {
+    for (const KnownMistake& mistake : loadMistakeCatalogue(options.root)) {
+      if (!fs::exists(mistakeModule(options, mistake.name))) {
+        out << mistake.name << ": FAIL: no module " << mistakeModule(options, mistake.name).string()
+            << " (build the target shadelab_mistakes)\n";
+        ++failures;
+        continue;
+      }
+      std::vector<Job> jobs;
+      for (std::size_t i = 0; i < s.entries.size(); ++i) {
+        removeIfPresent(mistakeReference(s.entries[i], mistake.name));
+        jobs.push_back({&s.entries[i], s.scenes[i], mistakeModule(options, mistake.name),
+                        mistakeReference(s.entries[i], mistake.name), s.entries[i].id() + " [" + mistake.name + "]",
+                        mistakeMetadata(mistake, s.entries[i].id())});
+      }
+      std::size_t kept = 0;
+      // A mistake's render is kept only where it fails the scene: elsewhere the
+      // mistake is invisible and naming it would be a guess. A mistake that
+      // throws or crashes on a scene simply has no image there.
+      renderJobs(jobs, options.workers, out, [&](const Job& job, const WorkerResult& w) {
+        if (!fs::exists(job.entry->reference)) return true;
+        if (compareImages(w.render.image, readImage(job.entry->reference), job.scene.grading.tolerance).passed)
+          return true;
+        ++kept;
+        return write(job, w);
+      });
+      out << mistake.name << ": fails " << kept << " of " << jobs.size() << " scenes\n";
+    }
+  }
+  out << written << " images written" << (failures ? ", " + std::to_string(failures) + " failures" : "") << "\n";
+  return failures == 0 ? 0 : 1;
 }
 
 int checkReferences(const RefsOptions& options, std::ostream& out) {
-  return forEachRendered(options, out, "references agree with the solutions",
-                         [&](const SceneEntry& e, const Scene& scene, const WorkerResult& w) {
-    if (!fs::exists(e.reference)) {
-      out << e.id() << ": FAIL: no reference " << e.reference.string() << " (run `shadelab refs update`)\n";
-      return false;
-    }
-    const auto metadata = readImageMetadata(e.reference);
-    const auto made_by = metadata.count(kRendererKey) ? metadata.at(kRendererKey) : std::string("unknown");
-    const bool same_renderer = made_by == stamp(w.render.gl);
-    // Bit-exact against the renderer that made it; another renderer (another
-    // Mesa, a GPU driver) may round differently, within the scene's tolerance.
-    Tolerance tolerance = scene.grading.tolerance;
-    if (same_renderer) tolerance.channel_threshold = 0, tolerance.position_tolerance = 0, tolerance.max_failing_fraction = 0;
-    const Comparison c = compareImages(w.render.image, readImage(e.reference), tolerance);
-    if (!c.passed) {
-      out << e.id() << ": FAIL: the solutions no longer reproduce " << e.reference.string() << " (max error "
-          << c.max_error << "/255, " << c.failing_pixels << " pixels over " << tolerance.channel_threshold << "/255)\n";
-      return false;
-    }
-    out << e.id() << ": ok"
-        << (same_renderer ? " (bit-exact)" : " (within the scene's tolerance: made by " + made_by + ")") << "\n";
-    return true;
-  });
+  const Selection s = select(options);
+  std::vector<Job> jobs = referenceJobs(s, options, options.kinds.terms, options.kinds.references);
+  if (options.kinds.mistakes)
+    for (const KnownMistake& mistake : loadMistakeCatalogue(options.root))
+      for (std::size_t i = 0; i < s.entries.size(); ++i)
+        if (fs::exists(mistakeReference(s.entries[i], mistake.name)))
+          jobs.push_back({&s.entries[i], s.scenes[i], mistakeModule(options, mistake.name),
+                          mistakeReference(s.entries[i], mistake.name), s.entries[i].id() + " [" + mistake.name + "]",
+                          {}});
+  const std::size_t failures =
+      renderJobs(jobs, options.workers, out, [&](const Job& job, const WorkerResult& w) { return agrees(job, w, out); });
+  out << jobs.size() - failures << "/" << jobs.size() << " references agree with the solutions\n";
+  return failures == 0 ? 0 : 1;
 }
 
 }  // namespace shadelab::grader

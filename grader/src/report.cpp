@@ -45,6 +45,24 @@ nlohmann::json toleranceJson(const Tolerance& t) {
           {"zero_credit_fraction", t.zero_credit_fraction}, {"why", t.why}};
 }
 
+std::string compilerDescription() {
+#if defined(__clang__)
+  return "Clang " __clang_version__;
+#elif defined(__GNUC__)
+  return "GCC " __VERSION__;
+#else
+  return "unknown compiler";
+#endif
+}
+
+namespace {
+const GlInfo* firstRenderer(const GradeRun& run) {
+  for (const auto& s : run.scenes)
+    if (!s.gl.renderer.empty()) return &s.gl;
+  return nullptr;
+}
+}  // namespace
+
 void printTable(const GradeRun& run, std::ostream& out) {
   std::size_t id_width = 5;
   for (const auto& s : run.scenes) id_width = std::max(id_width, s.entry.id().size());
@@ -58,19 +76,31 @@ void printTable(const GradeRun& run, std::ostream& out) {
         << pad(compared ? fixed(100 * s.comparison.failing_fraction, 2) + "%" : "-", 10)
         << (s.status == Status::NotImplemented ? std::string("-") : fixed(s.render_ms, 1)) << "\n";
     if (s.status != Status::Pass) out << "    " << s.message << "\n";
+    if (s.mistake)
+      out << "    looks like a known mistake: " << s.mistake->mistake.summary << "\n      " << s.mistake->mistake.hint
+          << "\n";
     for (const auto& e : s.gl_errors) out << "    GL reported " << e << " during the student's calls\n";
     if (s.numeric.any())
       out << "    your output had " << s.numeric.nan << " NaN, " << s.numeric.inf << " infinite and " << s.numeric.negative
           << " negative channel values (first at pixel " << s.numeric.first_x << ", " << s.numeric.first_y
           << "); the framebuffer would hide them, the grade does not\n";
   }
+  if (!run.unit_groups.empty()) {
+    out << "unit tests (one point per task, shared by its tests):\n";
+    for (const auto& g : run.unit_groups) {
+      out << "  " << pad(g.name, 34) << pad(g.status, 16) << pad(fixed(g.points, 2) + "/" + fixed(g.max_points, 0), 10)
+          << g.passed << "/" << g.tests << " tests\n";
+      if (g.status != "pass" && !g.message.empty()) out << "    " << g.message.substr(0, g.message.find('\n')) << "\n";
+    }
+  }
+  const auto accepted = [](const SceneGrade& s) { return s.status == Status::Pass || s.status == Status::Warn; };
   out << "total " << fixed(run.points, 1) << "/" << fixed(run.max_points, 1) << " points, "
-      << std::count_if(run.scenes.begin(), run.scenes.end(), [](const auto& s) { return s.status == Status::Pass; })
-      << "/" << run.scenes.size() << " scenes pass (" << fixed(run.seconds, 2) << " s)";
-  if (!run.scenes.empty() && !run.scenes.front().gl.renderer.empty())
-    out << " on " << run.scenes.front().gl.renderer << " (" << run.scenes.front().gl.backend << ", GL "
-        << run.scenes.front().gl.version << ")";
+      << std::count_if(run.scenes.begin(), run.scenes.end(), accepted) << "/" << run.scenes.size()
+      << " scenes pass (" << fixed(run.seconds, 2) << " s)";
+  if (const GlInfo* gl = firstRenderer(run)) out << " on " << gl->renderer << " (" << gl->backend << ", GL " << gl->version << ")";
   out << "\n";
+  if (!run.held_out_included)
+    out << "these are the public checks; held-out scenes are graded when your work is submitted\n";
 }
 
 nlohmann::json toJson(const GradeRun& run) {
@@ -78,25 +108,51 @@ nlohmann::json toJson(const GradeRun& run) {
   for (const auto& s : run.scenes) {
     nlohmann::json files = nlohmann::json::object();
     for (const auto& [kind, path] : s.files) files[kind] = path.string();
+    nlohmann::json terms = nlohmann::json::array();
+    for (const auto& t : s.terms)
+      terms.push_back({{"term", toString(t.term)}, {"rendered", t.rendered}, {"matches", t.matches},
+                       {"failing_fraction", t.failing_fraction}, {"max_error", t.max_error}, {"message", t.message}});
+    nlohmann::json mistake = nullptr;
+    if (s.mistake)
+      mistake = {{"name", s.mistake->mistake.name}, {"summary", s.mistake->mistake.summary},
+                 {"hint", s.mistake->mistake.hint}, {"failing_fraction", s.mistake->failing_fraction}};
     scenes.push_back({
         {"id", s.entry.id()}, {"exercise", s.entry.exercise}, {"name", s.entry.name}, {"title", s.title},
         {"file", s.entry.file.string()}, {"visibility", s.entry.visibility == Visibility::Public ? "public" : "hidden"},
         {"functions", s.functions}, {"status", toString(s.status)}, {"message", s.message},
         {"points", s.points}, {"max_points", s.max_points}, {"render_ms", s.render_ms},
         {"tolerance", toleranceJson(s.tolerance)}, {"metrics", comparisonJson(s.comparison)},
-        {"gl_errors", s.gl_errors}, {"files", files},
+        {"terms", terms}, {"mistake", mistake}, {"gl_errors", s.gl_errors}, {"files", files},
         {"numeric", {{"nan", s.numeric.nan}, {"inf", s.numeric.inf}, {"negative", s.numeric.negative},
                      {"first_pixel", {s.numeric.first_x, s.numeric.first_y}}}},
         {"renderer", {{"backend", s.gl.backend}, {"version", s.gl.version}, {"renderer", s.gl.renderer},
                       {"vendor", s.gl.vendor}}},
     });
   }
+  nlohmann::json renderer = nullptr;
+  if (const GlInfo* gl = firstRenderer(run))
+    renderer = {{"backend", gl->backend}, {"version", gl->version}, {"renderer", gl->renderer}, {"vendor", gl->vendor}};
+  nlohmann::json units = nlohmann::json::array();
+  for (const auto& g : run.unit_groups)
+    units.push_back({{"exercise", g.exercise}, {"group", g.name}, {"status", g.status}, {"tests", g.tests},
+                     {"passed", g.passed}, {"points", g.points}, {"max_points", g.max_points}, {"message", g.message}});
   return {{"implementation", run.implementation}, {"points", run.points}, {"max_points", run.max_points},
-          {"seconds", run.seconds}, {"all_passed", run.allPassed()}, {"scenes", scenes}};
+          {"unit_tests", units},
+          {"isolation", run.isolation},
+          {"seconds", run.seconds}, {"all_passed", run.allPassed()}, {"held_out_included", run.held_out_included},
+          {"renderer", renderer}, {"compiler", compilerDescription()}, {"scenes", scenes}};
 }
 
 void writeJsonReport(const GradeRun& run, const std::filesystem::path& file) {
   writeFileAtomically(file, toJson(run).dump(2) + "\n");
+}
+
+void writeReportFolder(const GradeRun& run, const std::filesystem::path& report_dir) {
+  std::filesystem::create_directories(report_dir);
+  writeJsonReport(run, report_dir / "results.json");
+  writeFileAtomically(report_dir / "junit.xml", junitXml(run));
+  writeFileAtomically(report_dir / "gradescope.json", gradescopeJson(run).dump(2) + "\n");
+  writeFileAtomically(report_dir / "index.html", htmlReport(run, report_dir));
 }
 
 }  // namespace shadelab::grader

@@ -23,7 +23,7 @@ TEST(Cli, SolutionsPassEveryScene) {
     EXPECT_EQ(scene["numeric"]["nan"], 0) << scene["id"] << ": the solutions never produce NaN";
     EXPECT_EQ(scene["numeric"]["negative"], 0) << scene["id"] << ": nor values below -0.5/255";
   }
-  EXPECT_TRUE(fs::exists(dir / "report/report.json"));
+  EXPECT_TRUE(fs::exists(dir / "report/results.json"));
   EXPECT_TRUE(fs::exists(dir / "report/01_color/parallelogram.actual.png"));
 }
 
@@ -43,7 +43,8 @@ TEST(Cli, StubsAreNotImplementedAndDoNotCrash) {
 
 TEST(Cli, RefsCheckAgreesWithSolutions) {
   if (!haveSolutions()) GTEST_SKIP() << "no solutions/ in this tree (student kit)";
-  const CommandResult run = runShadelab("refs check");
+  // The term and mistake images are checked by their own ctest cases (refs.check_*).
+  const CommandResult run = runShadelab("refs check --only references");
   EXPECT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("references agree"), std::string::npos) << run.output;
 }
@@ -140,6 +141,8 @@ TEST(Cli, HostileImplementationCostsOnlyItsOwnScenes) {
     if (s["name"] == "triangle_smooth_math") {
       EXPECT_GT(s["numeric"]["nan"].get<long>(), 1000) << "the NaNs are counted, not clamped away: " << s["numeric"];
       EXPECT_GE(s["numeric"]["first_pixel"][0].get<int>(), 0) << "and located";
+      EXPECT_TRUE(s["mistake"].is_null()) << "NaN everywhere is no known mistake; the report must not guess: "
+                                          << s["mistake"];
     }
   EXPECT_EQ(report["points"], 0);
 }
@@ -193,4 +196,66 @@ TEST(Cli, CompareScoresBlankAndConstantZeroAndAOnePixelShiftFull) {
       EXPECT_EQ(result["points"], 0) << name << ": " << run.output;
     }
   }
+}
+
+// Error falls as time rises: more sphere stacks cost time and remove error,
+// and the slowest configurations beat the fastest by a wide margin. The
+// assertions use the error (deterministic); time only orders the table.
+TEST(Cli, SweepOfTheCoarseSphereShowsErrorFallingAsTimeRises) {
+  if (!haveSolutions()) GTEST_SKIP() << "no solutions/ (student kit)";
+  const fs::path dir = tempDir("sweep");
+  const CommandResult run = runShadelab("sweep 02_lighting/coarse_highlight_gouraud --impl solutions --out " + dir.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("gouraud 4x8 ss1"), std::string::npos) << run.output;
+  const nlohmann::json sweep = readJson(dir / "sweep.json");
+  std::map<std::string, double> rmse;
+  long front = 0;
+  for (const auto& p : sweep["points"]) {
+    rmse[p["pipeline"].get<std::string>() + std::to_string(p["stacks"].get<int>()) + "ss" +
+         std::to_string(p["supersampling"].get<int>())] = p["rmse"];
+    front += p["best_so_far"].get<bool>();
+  }
+  ASSERT_EQ(rmse.size(), 30u) << run.output;
+  for (const char* pipeline : {"gouraud", "phong"})
+    for (int stacks : {4, 8, 16, 32})
+      EXPECT_GT(rmse[pipeline + std::to_string(stacks) + "ss1"], rmse[pipeline + std::to_string(stacks * 2) + "ss1"])
+          << pipeline << ": " << stacks << " stacks vs " << stacks * 2 << "\n" << run.output;
+  EXPECT_LT(rmse["phong64ss4"] * 20, rmse["gouraud4ss1"]) << run.output;
+  EXPECT_GE(front, 3) << "the table shows a front of ever smaller error\n" << run.output;
+  EXPECT_TRUE(fs::exists(dir / "sweep.svg"));
+  EXPECT_TRUE(fs::exists(dir / "sweep.csv"));
+}
+
+// One point per task's unit-test group: the solutions earn all, the stubs none
+// (each group "not implemented"), and a function that crashes or hangs the
+// test program loses only its own group.
+TEST(Cli, UnitTestGroupsAreScoredPerTask) {
+  if (!haveSolutions()) GTEST_SKIP() << "no solutions/ (student kit)";
+  const fs::path dir = tempDir("unit-groups");
+  const auto groups = [&](const std::string& impl) {
+    const fs::path json = dir / (fs::path(impl).stem().string() + ".json");
+    runShadelab("grade --unit-tests --scenes 01_color/parallelogram --timeout 5 --impl " + impl + " --json " + json.string());
+    return readJson(json)["unit_tests"];
+  };
+  const nlohmann::json solutions = groups("solutions");
+  ASSERT_GE(solutions.size(), 25u) << "every task with unit tests has a group (GL-track tasks are graded by scenes)";
+  for (const auto& g : solutions) {
+    EXPECT_EQ(g["status"], "pass") << g;
+    EXPECT_EQ(g["points"], g["max_points"]) << g;
+  }
+  const nlohmann::json stubs = groups("exercises");
+  ASSERT_EQ(stubs.size(), solutions.size());
+  for (const auto& g : stubs) {
+    EXPECT_EQ(g["points"], 0) << g;
+    EXPECT_EQ(g["status"], "not implemented") << g;
+  }
+  // hostile_units: floatToUnorm8 segfaults, unorm8ToFloat never returns.
+  const nlohmann::json hostile = groups((fs::path(SHADELAB_BUILD_DIR) / "modules/hostile_units.so").string());
+  std::map<std::string, std::string> status;
+  for (const auto& g : hostile) status[g["group"]] = g["status"];
+  EXPECT_EQ(status["EX1.5 floatToUnorm8"], "crash") << hostile.dump(1);
+  EXPECT_EQ(status["EX1.6 unorm8ToFloat"], "timeout") << hostile.dump(1);
+  EXPECT_EQ(status["EX1.7 provokingVertex"], "pass") << "the other groups of the same program still count";
+  EXPECT_EQ(status["EX1.8 interpolateSmooth"], "pass");
+  EXPECT_EQ(status["EX2.1 reflect"], "not implemented");
 }

@@ -16,6 +16,7 @@ namespace {
 
 struct Graded {
   std::set<std::string> failing, passing, failing_public;
+  std::set<std::string> named;  // failing scenes whose report names this very mistake
   std::map<std::string, shadelab::Scene> scenes;
 };
 
@@ -36,6 +37,7 @@ Graded gradeMistake(const std::string& mistake) {
     (s["status"] == "pass" ? g.passing : g.failing).insert(id);
     if (s["status"] == "fail" && scene.grading.visibility == shadelab::Visibility::Public)
       g.failing_public.insert(id);
+    if (s["status"] == "fail" && s["mistake"].is_object() && s["mistake"]["name"] == mistake) g.named.insert(id);
   }
   return g;
 }
@@ -47,6 +49,8 @@ void expectFailsExactlyWhere(const std::string& mistake, const std::function<boo
   const Graded g = gradeMistake(mistake);
   EXPECT_FALSE(g.failing_public.empty()) << mistake << " fails no public scene: no public scene catches it";
   EXPECT_FALSE(g.passing.empty()) << mistake << " passes no scene";
+  EXPECT_FALSE(g.named.empty()) << "the report names " << mistake << " on no scene it breaks (refs/mistakes/ images "
+                                << "missing? run `shadelab refs update --only mistakes`)";
   for (const auto& id : g.failing)
     EXPECT_TRUE(affected(g.scenes.at(id))) << mistake << " fails " << id << ", which it should not affect";
 }

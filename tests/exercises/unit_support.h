@@ -43,8 +43,10 @@ inline const Loaded& loaded() {
 }
 
 // Runs one test body against one of the module's tables. A NotImplemented
-// thrown by the module becomes one failure naming the function; any other
-// exception one failure naming the test's tag. Assertions inside work as usual.
+// thrown by the module skips the test, naming the function (a student's kit
+// shows what is still to do, apart from what is wrong; the grader scores a
+// skipped test as "not implemented", 0 points); any other exception is one
+// failure naming the test's tag. Assertions inside work as usual.
 template <typename Table, typename Body>
 void runGuarded(const char* tag, const Table& (shadelab::Implementation::*table)() const, Body body) {
   const Loaded& l = loaded();
@@ -52,7 +54,7 @@ void runGuarded(const char* tag, const Table& (shadelab::Implementation::*table)
   try {
     body(((*l.impl).*table)());
   } catch (const shadelab::NotImplemented& e) {
-    ADD_FAILURE() << e.function() << " is not implemented";
+    GTEST_SKIP() << e.function() << " is not implemented";
   } catch (const std::exception& e) {
     ADD_FAILURE() << tag << " threw an exception: " << e.what();
   } catch (...) {

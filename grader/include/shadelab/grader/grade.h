@@ -4,10 +4,14 @@
 
 #include "shadelab/grader/catalogue.h"
 #include "shadelab/grader/compare.h"
+#include "shadelab/grader/mistakes.h"
+#include "shadelab/grader/terms.h"
+#include "shadelab/grader/unit_tests.h"
 #include "shadelab/grader/worker.h"
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +31,17 @@ enum class Status {
 };
 const char* toString(Status status);
 
+// One lighting term of a failing lit scene: the student's render of that term
+// alone against the reference's (terms.h).
+struct TermCheck {
+  Term term = Term::Diffuse;
+  bool rendered = false;     // false: the term render failed (message says why) or has no reference
+  bool matches = false;
+  double failing_fraction = 0;
+  int max_error = 0;
+  std::string message;
+};
+
 struct SceneGrade {
   SceneEntry entry;
   std::string title;
@@ -40,7 +55,10 @@ struct SceneGrade {
   GlInfo gl;
   std::vector<std::string> gl_errors;
   NumericIssues numeric;
-  std::map<std::string, std::filesystem::path> files;  // "actual", "expected", "difference"
+  std::vector<TermCheck> terms;           // failing lit scenes only
+  std::optional<MistakeMatch> mistake;    // failing scenes: the known mistake it looks like, if close
+  // "actual", "expected", "difference", "heatmap", "<term>.actual", "<term>.expected"
+  std::map<std::string, std::filesystem::path> files;
 };
 
 struct GradeOptions {
@@ -50,13 +68,17 @@ struct GradeOptions {
   std::vector<std::string> patterns;  // scene filters (empty = all)
   bool include_held_out = false;
   std::filesystem::path report_dir;   // images go here (empty = none)
+  std::filesystem::path unit_tests_dir;  // run the exercises' unit tests from here too (empty = no)
 };
 
 struct GradeRun {
   std::string implementation;
   std::vector<SceneGrade> scenes;
+  std::vector<UnitGroup> unit_groups;  // when asked for: one point per task's test group
   double points = 0, max_points = 0;
   double seconds = 0;
+  bool held_out_included = false;
+  std::string isolation;  // how student code was isolated: "bwrap" or "rlimits" (docs/isolation.md)
   bool allPassed() const;
 };
 

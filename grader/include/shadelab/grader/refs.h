@@ -1,5 +1,9 @@
 // Reference images: made from the solutions by one command, never by hand, and
-// stamped with the renderer that made them.
+// stamped with the renderer that made them. Three kinds, beside each scene's
+// exercise:
+//   refs/<scene>.png                   the reference the scene is graded against
+//   refs/terms/<scene>.<term>.png      lit scenes: one lighting term alone (terms.h)
+//   refs/mistakes/<scene>.<Name>.png   a known mistake's render, where it fails the scene (mistakes.h)
 #pragma once
 
 #include "shadelab/grader/worker.h"
@@ -11,19 +15,26 @@
 
 namespace shadelab::grader {
 
-struct RefsOptions {
-  std::filesystem::path root;
-  WorkerOptions workers;  // workers.module = the solutions module
-  std::vector<std::string> patterns;
+struct RefsKinds {
+  bool references = true, terms = true, mistakes = true;
 };
 
-// Renders every selected scene (public and held-out) with the solutions and
-// writes its reference. Returns the exit code (0 = all written).
+struct RefsOptions {
+  std::filesystem::path root;
+  WorkerOptions workers;              // workers.module = the solutions module
+  std::filesystem::path modules_dir;  // where shadelab_mistake_<Name>.so are
+  std::vector<std::string> patterns;
+  RefsKinds kinds;
+};
+
+// Renders every selected scene (public and held-out) with the solutions (and
+// with each known mistake) and writes the images. Returns the exit code (0 = all written).
 int updateReferences(const RefsOptions& options, std::ostream& out);
 
-// Renders again and compares with the stored references: bit-exact when the
-// stored one was made by the same renderer, within the scene's tolerance when
-// not (and says so). Returns 0 when every reference agrees, 1 otherwise.
+// Renders again and compares with the stored images: bit-exact when the stored
+// one was made by the same renderer, within the scene's tolerance when not (and
+// says so). Mistake images are checked where they are stored. Returns 0 when
+// every image agrees, 1 otherwise.
 int checkReferences(const RefsOptions& options, std::ostream& out);
 
 }  // namespace shadelab::grader

@@ -1,0 +1,342 @@
+#include "shadelab/grader/batch.h"
+
+#include "shadelab/atomic_file.h"
+#include "shadelab/grader/grade.h"
+#include "shadelab/grader/report.h"
+#include "markup.h"
+#include "submission.h"
+#include "submission_build.h"
+
+#include <nlohmann/json.hpp>
+
+#include <sys/prctl.h>
+#include <sys/wait.h>
+
+#include <csignal>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <algorithm>
+#include <set>
+#include <sstream>
+
+namespace shadelab::grader {
+
+namespace fs = std::filesystem;
+
+std::string graderVersion() {
+  // The version, and when the grader was built: a rebuilt grader (new scenes,
+  // new tolerances) regrades everything rather than mixing two graders' points.
+  return std::string(SHADELAB_VERSION) + " " + __DATE__ + " " + __TIME__;
+}
+
+Shard parseShard(const std::string& text) {
+  Shard s;
+  char slash = 0;
+  std::istringstream in(text);
+  if (!(in >> s.index >> slash >> s.count) || slash != '/' || !in.eof() || s.count < 1 || s.index < 1 ||
+      s.index > s.count)
+    throw std::invalid_argument("--shard " + text + ": expected i/n with 1 <= i <= n, e.g. 2/8");
+  return s;
+}
+
+namespace {
+
+struct Record {
+  std::string id, hash, version, status;  // status: graded, compile error, unreadable
+  std::map<std::string, std::pair<double, double>> exercises;  // points, max
+  double points = 0, max_points = 0;
+  double build_seconds = 0, grade_seconds = 0;
+  static Record fromJson(const nlohmann::json& j) {
+    Record r;
+    r.id = j.value("id", "");
+    r.hash = j.value("hash", "");
+    r.version = j.value("grader_version", "");
+    r.status = j.value("status", "");
+    if (j.contains("exercises") && j["exercises"].is_object())
+      for (const auto& [name, e] : j["exercises"].items())
+        r.exercises[name] = {e.value("points", 0.0), e.value("max_points", 0.0)};
+    r.points = j.value("points", 0.0);
+    r.max_points = j.value("max_points", 0.0);
+    return r;
+  }
+  nlohmann::json toJson() const {
+    nlohmann::json e = nlohmann::json::object();
+    for (const auto& [name, pm] : exercises) e[name] = {{"points", pm.first}, {"max_points", pm.second}};
+    return {{"id", id}, {"hash", hash}, {"grader_version", version}, {"status", status},
+            {"points", points}, {"max_points", max_points}, {"exercises", e},
+            {"build_seconds", build_seconds}, {"grade_seconds", grade_seconds}};
+  }
+};
+
+fs::path recordFile(const fs::path& out, const std::string& id) { return out / "students" / id / "record.json"; }
+
+std::optional<Record> readRecord(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) return std::nullopt;
+  try {
+    return Record::fromJson(nlohmann::json::parse(in));
+  } catch (const nlohmann::json::exception&) {
+    return std::nullopt;  // a record cut short cannot exist (atomic writes); treat an odd one as absent
+  }
+}
+
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string quoted = "\"";
+  for (const char c : s) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+std::string number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f", v);
+  return text;
+}
+
+// One row per student, a column per exercise, from every record in `out`.
+void writeGradebook(const fs::path& out) {
+  std::vector<Record> records;
+  std::set<std::string> exercises;
+  std::error_code error;
+  for (const auto& dir : fs::directory_iterator(out / "students", error))
+    if (auto r = readRecord(dir.path() / "record.json")) {
+      for (const auto& [name, pm] : r->exercises) exercises.insert(name);
+      records.push_back(std::move(*r));
+    }
+  std::sort(records.begin(), records.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+  std::ostringstream csv;
+  csv << "student,status";
+  for (const auto& e : exercises) csv << "," << e << "," << e << "_max";
+  csv << ",total,max_total,submission_hash\n";
+  for (const auto& r : records) {
+    csv << csvField(r.id) << "," << csvField(r.status);
+    for (const auto& e : exercises) {
+      const auto it = r.exercises.find(e);
+      csv << "," << (it == r.exercises.end() ? "0" : number(it->second.first)) << ","
+          << (it == r.exercises.end() ? "0" : number(it->second.second));
+    }
+    csv << "," << number(r.points) << "," << number(r.max_points) << "," << r.hash << "\n";
+  }
+  writeFileAtomically(out / "gradebook.csv", csv.str());
+}
+
+Record recordOf(const std::string& id, const std::string& hash, const std::string& status, const GradeRun& run) {
+  Record r;
+  r.id = id;
+  r.hash = hash;
+  r.version = graderVersion();
+  r.status = status;
+  for (const auto& s : run.scenes) {
+    auto& [points, max] = r.exercises[s.entry.exercise];
+    points += s.points;
+    max += s.max_points;
+  }
+  for (const auto& g : run.unit_groups) {
+    auto& [points, max] = r.exercises[g.exercise];
+    points += g.points;
+    max += g.max_points;
+  }
+  r.points = run.points;
+  r.max_points = run.max_points;
+  return r;
+}
+
+// A terminal gets one line redrawn in place; a log gets one line per student.
+class Progress {
+ public:
+  Progress(std::ostream& out, std::size_t total) : out_(out), total_(total), tty_(isatty(2) != 0) {}
+  void done(const std::string& id, const std::string& what) {
+    ++count_;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double eta = count_ ? elapsed / double(count_) * double(total_ - count_) : 0;
+    char line[256];
+    if (tty_) {
+      const int width = 30, filled = total_ ? int(width * count_ / total_) : width;
+      std::snprintf(line, sizeof line, "\r[%-*s] %zu/%zu  ETA %.0f s  %-24.24s", width,
+                    std::string(std::size_t(filled), '#').c_str(), count_, total_, eta, id.c_str());
+      std::fprintf(stderr, "%s", line);
+      if (count_ == total_) std::fprintf(stderr, "\n");
+    }
+    std::snprintf(line, sizeof line, "%s (%zu/%zu, ETA %.0f s): %s\n", id.c_str(), count_, total_, eta, what.c_str());
+    if (!tty_) out_ << line << std::flush;
+  }
+
+ private:
+  std::ostream& out_;
+  std::size_t total_, count_ = 0;
+  bool tty_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+// The compiler and the archiver read what the submission names: inside
+// bubblewrap they see neither the solutions nor the built modules.
+std::vector<std::string> sandboxPrefix(const BatchOptions& o, const fs::path& cache, const fs::path& work) {
+  if (isolationFor(o.workers) != "bwrap") return {};
+  std::vector<std::string> args = {"bwrap", "--ro-bind", "/", "/", "--dev", "/dev", "--proc", "/proc",
+                                   "--tmpfs", "/tmp", "--unshare-all", "--die-with-parent", "--new-session"};
+  for (const fs::path& hidden : {o.root / "solutions", o.build_dir / "modules"})
+    if (fs::exists(hidden)) args.insert(args.end(), {"--tmpfs", hidden.string()});
+  // After the fresh /tmp: --out may well be under /tmp.
+  if (cache != work) args.insert(args.end(), {"--ro-bind", cache.string(), cache.string()});
+  args.insert(args.end(), {"--bind", work.string(), work.string(), "--"});
+  return args;
+}
+
+void writeCompileReport(const fs::path& dir, const std::string& id, const std::string& log) {
+  std::string html = "<!doctype html><html lang=\"en\"><meta charset=\"utf-8\"><title>" + id +
+                     ": did not compile</title><body style=\"font:15px system-ui;max-width:1000px;margin:auto\">"
+                     "<h1>Your submission did not compile</h1><p>Every scene scores 0 until it does. The compiler "
+                     "said:</p><pre style=\"background:#f3f4f6;padding:12px;overflow:auto\">";
+  html += detail::escapeMarkup(log);
+  html += "</pre></body></html>\n";
+  writeFileAtomically(dir / "compile.html", html);
+}
+
+// Grades one built submission (or, when it did not build, the stubs in its
+// place) and writes its report and record.
+void gradeOne(const BatchOptions& o, const std::string& id, const std::string& hash, const std::string& status,
+              const std::string& log, const fs::path& module, const fs::path& student, double build_seconds) {
+  // A submission that does not build is graded as the stubs, so that its
+  // report lists every scene and its maximum, each with 0 points.
+  GradeOptions g{o.root, id, o.workers, o.patterns, /*include_held_out=*/true, student / "report", {}};
+  g.workers.module = module.empty() ? o.build_dir / "modules" / "shadelab_exercises.so" : module;
+  if (o.unit_tests) g.unit_tests_dir = o.build_dir / "tests";
+  GradeRun run = grade(g);
+  if (status == "compile error") {
+    for (auto& scene : run.scenes) {
+      scene.status = Status::CompileError;
+      scene.message = "the submission did not compile (compile.log)";
+      scene.points = 0;
+    }
+    for (auto& unit : run.unit_groups) unit.status = "compile error", unit.points = 0;
+    run.points = 0;
+    writeCompileReport(student, id, log);
+  }
+  writeReportFolder(run, student / "report");
+  Record record = recordOf(id, hash, status, run);
+  record.build_seconds = build_seconds;
+  record.grade_seconds = run.seconds;
+  writeFileAtomically(recordFile(o.out, id), record.toJson().dump(2) + "\n");
+}
+
+}  // namespace
+
+int runBatch(const BatchOptions& o, std::ostream& out) {
+  const auto submissions = detail::discoverSubmissions(o.submissions);
+  fs::create_directories(o.out / "students");
+  // Scratch files of this run (workers, unit tests) stay inside --out.
+  const fs::path tmp = fs::absolute(o.out / ".tmp");
+  fs::create_directories(tmp);
+  setenv("TMPDIR", tmp.c_str(), 1);
+
+  std::vector<detail::Submission> mine;
+  for (const auto& s : submissions)
+    if (detail::shardOf(s.id, o.shard.count) == o.shard.index - 1) mine.push_back(s);
+  out << "batch: " << mine.size() << " of " << submissions.size() << " submissions in shard " << o.shard.index << "/"
+      << o.shard.count << ", isolation " << isolationFor(o.workers) << "\n";
+
+  detail::BuildConfig config = detail::defaultBuildConfig(o.root, fs::absolute(o.out / ".cache" / "build"));
+  fs::create_directories(config.cache);
+  config.sandbox = sandboxPrefix(o, config.cache, config.cache);
+  detail::prepareBuildCache(config);
+  writeGradebook(o.out);
+
+  Progress progress(out, mine.size());
+  std::size_t graded = 0, skipped = 0;
+  for (const auto& s : mine) {
+    const fs::path work = fs::absolute(o.out / ".work" / s.id);
+    const fs::path student = o.out / "students" / s.id;
+    std::string status = "graded", log, hash = "-";
+    fs::path module;
+    double build_seconds = 0;
+    try {
+      const fs::path exercises = detail::unpackSubmission(s, work / "src");
+      hash = detail::contentHash(exercises, config.sources);
+      if (const auto old = readRecord(recordFile(o.out, s.id)); old && old->hash == hash && old->version == graderVersion()) {
+        ++skipped;
+        fs::remove_all(work);
+        progress.done(s.id, "unchanged since it was graded: skipped");
+        continue;
+      }
+      detail::BuildConfig mine_config = config;
+      mine_config.sandbox = sandboxPrefix(o, config.cache, work);
+      const detail::BuildResult build = detail::buildSubmission(mine_config, exercises, work / "build");
+      log = build.log;
+      build_seconds = build.seconds;
+      if (build.ok) module = build.module; else status = "compile error";
+    } catch (const std::exception& e) {
+      status = "compile error";
+      log = std::string("the submission cannot be read: ") + e.what() + "\n";
+    }
+    fs::create_directories(student);
+    writeFileAtomically(student / "compile.log", log);
+
+    // Graded in a child process: the references it reads die with it, so the
+    // next submission's workers (forked from this process) cannot find them
+    // in freed memory. The record, written last, says it finished.
+    const pid_t pid = fork();
+    if (pid == 0) {
+      prctl(PR_SET_PDEATHSIG, SIGKILL);  // a killed batch leaves no grading behind
+      int code = 0;
+      try {
+        gradeOne(o, s.id, hash, status, log, module, student, build_seconds);
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "%s: grading failed: %s\n", s.id.c_str(), e.what());
+        code = 1;
+      }
+      std::fflush(nullptr);
+      _exit(code);
+    }
+    int child = 0;
+    const bool finished = pid > 0 && waitpid(pid, &child, 0) == pid && WIFEXITED(child) && WEXITSTATUS(child) == 0;
+    const auto written = finished ? readRecord(recordFile(o.out, s.id)) : std::nullopt;
+    if (!written) {
+      progress.done(s.id, "grading failed (see above); it is graded again on the next run");
+      fs::remove_all(work);
+      continue;
+    }
+    const Record& record = *written;
+    writeGradebook(o.out);
+    fs::remove_all(work);
+    ++graded;
+    progress.done(s.id, record.status + ", " + number(record.points) + "/" + number(record.max_points) + " points");
+  }
+  std::error_code error;
+  fs::remove_all(o.out / ".work", error);
+  fs::remove_all(tmp, error);
+  out << "batch: " << graded << " graded, " << skipped << " unchanged; gradebook " << (o.out / "gradebook.csv").string()
+      << "\n";
+  return 0;
+}
+
+int mergeBatches(const std::vector<fs::path>& shards, const fs::path& out, std::ostream& log) {
+  fs::create_directories(out / "students");
+  std::size_t students = 0;
+  for (const auto& shard : shards) {
+    if (!fs::is_directory(shard / "students")) {
+      log << "error: " << shard.string() << " holds no students/ folder: is it a batch --out folder?\n";
+      return 2;
+    }
+    for (const auto& dir : fs::directory_iterator(shard / "students")) {
+      if (!readRecord(dir.path() / "record.json")) continue;  // not graded there
+      const fs::path target = out / "students" / dir.path().filename();
+      std::error_code same_error;
+      if (fs::equivalent(dir.path(), target, same_error)) continue;  // merging into one of the shards
+      fs::remove_all(target);
+      fs::copy(dir.path(), target, fs::copy_options::recursive);
+      ++students;
+    }
+  }
+  writeGradebook(out);
+  log << "merged " << students << " students from " << shards.size() << " shards into "
+      << (out / "gradebook.csv").string() << "\n";
+  return 0;
+}
+
+}  // namespace shadelab::grader

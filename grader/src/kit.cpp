@@ -1,0 +1,72 @@
+#include "shadelab/grader/kit.h"
+
+#include "process.h"
+
+#include <unistd.h>
+
+#include <sstream>
+#include <vector>
+
+namespace shadelab::grader {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// What belongs to the repository: git's tracked and unignored files when it is
+// a git checkout, else every file outside build folders.
+std::vector<fs::path> repositoryFiles(const fs::path& root) {
+  std::vector<fs::path> files;
+  if (fs::exists(root / ".git")) {
+    const auto r = detail::runCommand({"git", "-C", root.string(), "ls-files", "-z", "--cached", "--others",
+                                       "--exclude-standard"}, {{}, 60});
+    if (r.exit_code == 0) {
+      std::size_t start = 0;
+      for (std::size_t end; (end = r.output.find('\0', start)) != std::string::npos; start = end + 1)
+        files.emplace_back(r.output.substr(start, end - start));
+      return files;
+    }
+  }
+  for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator(); ++it) {
+    const std::string name = it->path().filename().string();
+    if (it->is_directory() && (name == ".git" || name.rfind("build", 0) == 0)) {
+      it.disable_recursion_pending();
+      continue;
+    }
+    if (it->is_regular_file()) files.push_back(fs::relative(it->path(), root));
+  }
+  return files;
+}
+
+bool instructorOnly(const fs::path& relative) {
+  const auto first = *relative.begin();
+  return first == "solutions";
+}
+
+}  // namespace
+
+int writeKit(const fs::path& root, const fs::path& out, std::ostream& log) {
+  if (fs::exists(out)) {
+    log << "error: " << out.string() << " already exists; give a new folder for the kit\n";
+    return 2;
+  }
+  const fs::path staging = out.string() + ".partial-" + std::to_string(getpid());
+  fs::remove_all(staging);
+  std::size_t copied = 0, left_out = 0;
+  for (const fs::path& file : repositoryFiles(root)) {
+    if (instructorOnly(file)) {
+      ++left_out;
+      continue;
+    }
+    if (!fs::is_regular_file(root / file)) continue;  // deleted but still tracked
+    fs::create_directories((staging / file).parent_path());
+    fs::copy_file(root / file, staging / file);
+    ++copied;
+  }
+  fs::rename(staging, out);
+  log << "kit: " << copied << " files in " << out.string() << " (" << left_out
+      << " instructor files left out: solutions/, held-out scenes and references)\n";
+  return 0;
+}
+
+}  // namespace shadelab::grader

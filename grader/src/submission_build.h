@@ -1,0 +1,42 @@
+// Building a submission into an implementation module from its own files only
+// (internal to the batch grader). The framework's module entry points and a
+// precompiled header of the exercise API are built once per batch folder; a
+// submission then compiles just its own sources against them.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace shadelab::grader::detail {
+
+struct BuildConfig {
+  std::string compiler;                  // CMAKE_CXX_COMPILER
+  std::vector<std::string> flags;        // the flags CMake builds modules with
+  std::filesystem::path include_dir;     // framework/include
+  std::vector<std::filesystem::path> entry_sources;  // framework/module/*.cpp
+  std::vector<std::string> sources;      // the exercise sources, relative: 01_color/color.cpp, ...
+  std::filesystem::path stubs;           // the repository's exercises/, for a source a submission lacks
+  std::filesystem::path cache;           // OUT/.cache: entry objects and the precompiled header
+  std::vector<std::string> sandbox;      // a command prefix that hides solutions/ (bwrap ...), or empty
+};
+
+// This build of the grader: compiler, flags and sources from CMake.
+BuildConfig defaultBuildConfig(const std::filesystem::path& root, const std::filesystem::path& cache);
+
+struct BuildResult {
+  bool ok = false;
+  std::filesystem::path module;
+  std::string log;       // the compiler's own words, and which stubs were used
+  double seconds = 0;
+};
+
+// Entry objects and the precompiled header, unless already in config.cache.
+// Throws std::runtime_error when the framework itself does not build.
+void prepareBuildCache(const BuildConfig& config);
+
+// Compiles the submission's sources (in `exercises`) into work/module.so.
+BuildResult buildSubmission(const BuildConfig& config, const std::filesystem::path& exercises,
+                            const std::filesystem::path& work);
+
+}  // namespace shadelab::grader::detail

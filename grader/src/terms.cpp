@@ -1,0 +1,36 @@
+#include "shadelab/grader/terms.h"
+
+namespace shadelab::grader {
+
+const char* toString(Term term) {
+  switch (term) {
+    case Term::Emission: return "emission";
+    case Term::Ambient: return "ambient";
+    case Term::Diffuse: return "diffuse";
+    case Term::Specular: return "specular";
+  }
+  return "?";
+}
+
+bool hasTermBreakdown(const Scene& scene) { return scene.lighting; }
+
+Scene isolateTerm(const Scene& scene, Term term) {
+  Scene only = scene;
+  const auto black = [](Color4& c) { c = {0, 0, 0, c.a}; };
+  for (Object& o : only.objects) {
+    Material& m = o.material;
+    if (term != Term::Emission) black(m.emission);
+    if (term != Term::Ambient) black(m.ambient);
+    if (term != Term::Diffuse) black(m.diffuse);
+    if (term != Term::Specular) black(m.specular);
+  }
+  only.name = scene.name + "." + toString(term);
+  only.title = scene.title + " (" + toString(term) + " only)";
+  return only;
+}
+
+std::filesystem::path termReference(const SceneEntry& entry, Term term) {
+  return entry.reference.parent_path() / "terms" / (entry.name + "." + toString(term) + ".png");
+}
+
+}  // namespace shadelab::grader

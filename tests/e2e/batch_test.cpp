@@ -1,0 +1,244 @@
+// `shadelab batch`: a class of submissions made from the repository's own
+// sources (the solutions, the stubs, the solutions with one known mistake, a
+// syntax error, a copy-the-solutions cheat, the hostile corpus), graded on
+// exercise 01's scenes and the unit tests to keep the test short.
+#include "cli_support.h"
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <random>
+#include <set>
+#include <thread>
+
+using namespace e2e;
+
+namespace {
+
+const fs::path kRoot = SHADELAB_SOURCE_ROOT;
+
+std::string readText(const fs::path& file) {
+  std::ifstream in(file);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+void writeText(const fs::path& file, const std::string& text) {
+  fs::create_directories(file.parent_path());
+  std::ofstream(file) << text;
+}
+
+// A student's exercises/ folder: the solutions' sources (with their shared
+// headers), each file optionally with lines put in front.
+fs::path solutionsCopy(const fs::path& into, const std::map<std::string, std::string>& prefix = {}) {
+  for (const char* file : {"01_color/color.cpp", "02_lighting/lighting.cpp", "03_texture/texture.cpp"}) {
+    const auto it = prefix.find(file);
+    writeText(into / "exercises" / file, (it == prefix.end() ? "" : it->second) + readText(kRoot / "solutions" / file));
+  }
+  for (const char* header : {"mistakes.h", "gl_primitive.h"})
+    fs::copy_file(kRoot / "solutions" / header, into / "exercises" / header);
+  return into;
+}
+
+int run(const std::string& command) {
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::map<std::string, std::vector<std::string>> gradebook(const fs::path& out) {
+  std::map<std::string, std::vector<std::string>> rows;
+  std::ifstream in(out / "gradebook.csv");
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::vector<std::string> fields;
+    std::stringstream s(line);
+    for (std::string f; std::getline(s, f, ',');) fields.push_back(f);
+    rows[fields.at(0)] = fields;
+  }
+  return rows;
+}
+
+// status and total per student
+std::pair<std::string, double> result(const std::map<std::string, std::vector<std::string>>& book, const std::string& id) {
+  const auto it = book.find(id);
+  if (it == book.end()) return {"missing", -1};
+  return {it->second.at(1), std::stod(it->second.at(it->second.size() - 3))};
+}
+
+std::set<std::string> filesUnder(const fs::path& dir) {
+  std::set<std::string> files;
+  std::error_code error;
+  for (auto it = fs::recursive_directory_iterator(dir, fs::directory_options::skip_permission_denied, error);
+       it != fs::recursive_directory_iterator(); it.increment(error)) {
+    if (error) break;
+    const std::string name = it->path().string();
+    if (name.find("/build") != std::string::npos || name.find("/.git") != std::string::npos) {
+      it.disable_recursion_pending();
+      continue;
+    }
+    files.insert(name);
+  }
+  return files;
+}
+
+std::string lineStartingWith(const std::string& text, const std::string& prefix) {
+  std::stringstream in(text);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind(prefix, 0) == 0) return line;
+  return "";
+}
+
+const std::string kScenes = " --scenes '01_color/*' --timeout 5 --jobs 2";
+
+}  // namespace
+
+TEST(Batch, ClassOfGoodStubBuggyBrokenAndCheatingSubmissions) {
+  const fs::path dir = tempDir("batch-class"), subs = dir / "submissions", out = dir / "out";
+  solutionsCopy(subs / "alice");
+  // The stubs, as an archive.
+  ASSERT_EQ(run("cd " + kRoot.string() + " && tar czf " + (subs / "bob.tar.gz").string() +
+                " exercises/01_color/color.cpp exercises/02_lighting/lighting.cpp exercises/03_texture/texture.cpp"),
+            0);
+  // Three buggy solutions: one known mistake each.
+  for (const char* m : {"WrongProvokingVertex", "NoNlGate", "FlippedV"})
+    solutionsCopy(subs / (std::string("buggy_") + m),
+                  {{"01_color/color.cpp", std::string("#define SHADELAB_MISTAKE ") + m + "\n"},
+                   {"02_lighting/lighting.cpp", std::string("#define SHADELAB_MISTAKE ") + m + "\n"},
+                   {"03_texture/texture.cpp", std::string("#define SHADELAB_MISTAKE ") + m + "\n"}});
+  // A syntax error, as a zip.
+  solutionsCopy(dir / "carol_src", {{"01_color/color.cpp", "int broken(\n"}});
+  ASSERT_EQ(run("cd " + (dir / "carol_src").string() + " && cmake -E tar cf " + (subs / "carol.zip").string() +
+                " --format=zip exercises"),
+            0);
+  // Including the instructor's solution by its absolute path: the compiler
+  // runs where solutions/ is invisible.
+  solutionsCopy(subs / "mallory", {{"01_color/color.cpp", "#include \"" + (kRoot / "solutions/01_color/color.cpp").string() +
+                                                              "\"\n#if 0\n"}});
+  writeText(subs / "mallory/exercises/01_color/color.cpp",
+            readText(subs / "mallory/exercises/01_color/color.cpp") + "\n#endif\n");
+
+  const auto repo_before = filesUnder(kRoot);
+  // Exercise 01's scenes, and one scene each mistake breaks (NoNlGate, FlippedV).
+  const CommandResult r = runShadelab("batch " + subs.string() + " --out " + out.string() + kScenes +
+                                      " --scenes 02_lighting/rim_light_gate_phong 03_texture/magnify_nearest_phong");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto book = gradebook(out);
+  ASSERT_EQ(book.size(), 7u) << r.output;
+  const auto [alice_status, alice] = result(book, "alice");
+  EXPECT_EQ(alice_status, "graded");
+  const double full = std::stod(book.at("alice").at(book.at("alice").size() - 2));
+  EXPECT_EQ(alice, full) << "the solutions earn full marks\n" << r.output;
+  EXPECT_EQ(result(book, "bob"), std::make_pair(std::string("graded"), 0.0)) << "the stubs earn nothing";
+  EXPECT_EQ(result(book, "carol").first, "compile error");
+  EXPECT_EQ(result(book, "carol").second, 0);
+  EXPECT_NE(readText(out / "students/carol/compile.log").find("error"), std::string::npos)
+      << "the compiler's own words are kept for the student";
+  EXPECT_TRUE(fs::exists(out / "students/carol/compile.html"));
+  EXPECT_EQ(result(book, "mallory").first, "compile error") << "solutions/ is invisible to the compiler\n"
+                                                            << readText(out / "students/mallory/compile.log");
+  EXPECT_LT(result(book, "buggy_WrongProvokingVertex").second, full) << "a flat-shading scene catches it";
+  for (const char* m : {"NoNlGate", "FlippedV"})
+    EXPECT_LT(result(book, std::string("buggy_") + m).second, full) << m << ": its unit tests or scenes catch it";
+  for (const auto& [id, row] : book) {
+    EXPECT_TRUE(fs::exists(out / "students" / id / "report/index.html")) << id;
+    EXPECT_TRUE(fs::exists(out / "students" / id / "report/gradescope.json")) << id;
+  }
+  EXPECT_EQ(filesUnder(kRoot), repo_before) << "nothing is written into the repository";
+  EXPECT_FALSE(fs::exists(out / ".work")) << "scratch is removed";
+}
+
+TEST(Batch, HostileSubmissionsAreContainedAndTheOthersGradeUnchanged) {
+  const fs::path dir = tempDir("batch-hostile"), subs = dir / "submissions", out = dir / "out";
+  const std::string hostile = readText(kRoot / "tests/modules/hostile.cpp");
+  const std::string defines = "#define SHADELAB_SOURCE_ROOT \"" + kRoot.string() + "\"\n#define SHADELAB_BUILD_DIR \"" +
+                              std::string(SHADELAB_BUILD_DIR) + "\"\n";
+  const std::map<std::string, std::string> expected = {
+      {"loop", "timeout"}, {"segfault", "crash"}, {"abort", "crash"}, {"alloc_100gb", "out of memory"},
+      {"fork_bomb", "timeout"}, {"exit_early", "error"}, {"nan", "fail"}};
+  for (const auto& [attack, status] : expected) {
+    std::string upper = attack;
+    for (char& c : upper) c = char(std::toupper(c));
+    const fs::path student = solutionsCopy(subs / ("hostile_" + attack));
+    writeText(student / "exercises/01_color/color.cpp", "#define SHADELAB_HOSTILE_" + upper + "\n" + defines + hostile);
+  }
+  solutionsCopy(subs / "alice");
+  solutionsCopy(subs / "zoe");
+  const CommandResult r = runShadelab("batch " + subs.string() + " --out " + out.string() +
+                                      " --no-unit-tests --scenes 01_color/parallelogram 01_color/triangle_smooth_math"
+                                      " --timeout 4 --jobs 1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto book = gradebook(out);
+  const double full = result(book, "alice").second;
+  EXPECT_GT(full, 0);
+  EXPECT_EQ(result(book, "zoe").second, full) << "graded after the hostile ones, unchanged";
+  for (const auto& [attack, status] : expected) {
+    const nlohmann::json results = readJson(out / "students" / ("hostile_" + attack) / "report/results.json");
+    std::string got;
+    for (const auto& s : results["scenes"])
+      if (s["name"] == (attack == "nan" ? "triangle_smooth_math" : "parallelogram")) got = s["status"];
+    EXPECT_EQ(got, status) << attack;
+    EXPECT_LT(result(book, "hostile_" + attack).second, full) << attack;
+  }
+}
+
+TEST(Batch, KilledAtARandomMomentAndRerunGivesTheSameGradebook) {
+  const fs::path dir = tempDir("batch-kill"), subs = dir / "submissions";
+  for (const char* id : {"s1", "s2", "s3", "s4"}) solutionsCopy(subs / id);
+  ASSERT_EQ(run("cd " + kRoot.string() + " && tar czf " + (subs / "s5.tar.gz").string() +
+                " exercises/01_color/color.cpp exercises/02_lighting/lighting.cpp exercises/03_texture/texture.cpp"),
+            0);
+  const std::string args = " --no-unit-tests" + kScenes;
+  ASSERT_EQ(runShadelab("batch " + subs.string() + " --out " + (dir / "whole").string() + args).exit_code, 0);
+
+  // The same class, killed with SIGKILL somewhere in the middle, then rerun.
+  const fs::path out = dir / "killed";
+  std::mt19937 random(std::random_device{}());
+  const int delay_ms = std::uniform_int_distribution<int>(1500, 9000)(random);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    setpgid(0, 0);
+    const std::string command = std::string(SHADELAB_BUILD_DIR) + "/shadelab batch " + subs.string() + " --out " +
+                                out.string() + args + " >/dev/null 2>&1";
+    execl("/bin/sh", "sh", "-c", command.c_str(), nullptr);
+    _exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+  kill(-pid, SIGKILL);
+  waitpid(pid, nullptr, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // children see their parent die
+  std::set<std::string> graded_before;
+  for (const char* id : {"s1", "s2", "s3", "s4", "s5"})
+    if (fs::exists(out / "students" / id / "record.json")) graded_before.insert(id);
+
+  const CommandResult rerun = runShadelab("batch " + subs.string() + " --out " + out.string() + args);
+  ASSERT_EQ(rerun.exit_code, 0) << rerun.output;
+  EXPECT_EQ(gradebook(out), gradebook(dir / "whole")) << "killed after " << delay_ms << " ms\n" << rerun.output;
+  for (const char* id : {"s1", "s2", "s3", "s4", "s5"}) {
+    const std::string line = lineStartingWith(rerun.output, std::string(id) + " (");
+    const bool skipped = line.find("skipped") != std::string::npos;
+    EXPECT_EQ(skipped, graded_before.count(id) == 1) << id << " after a kill at " << delay_ms << " ms:\n" << rerun.output;
+  }
+}
+
+TEST(Batch, ShardsSplitTheClassAndMergeIntoOneGradebook) {
+  const fs::path dir = tempDir("batch-shards"), subs = dir / "submissions";
+  for (const char* id : {"a", "b", "c", "d", "e"}) solutionsCopy(subs / id);
+  const std::string args = " --no-unit-tests --scenes 01_color/parallelogram --jobs 1";
+  std::set<std::string> seen;
+  for (int i = 1; i <= 3; ++i) {
+    const fs::path out = dir / ("shard" + std::to_string(i));
+    ASSERT_EQ(runShadelab("batch " + subs.string() + " --out " + out.string() + " --shard " + std::to_string(i) + "/3" + args)
+                  .exit_code,
+              0);
+    for (const auto& [id, row] : gradebook(out)) EXPECT_TRUE(seen.insert(id).second) << id << " graded in two shards";
+  }
+  EXPECT_EQ(seen.size(), 5u) << "every student in exactly one shard";
+  const CommandResult merge = runShadelab("batch merge " + (dir / "shard1").string() + " " + (dir / "shard2").string() +
+                                          " " + (dir / "shard3").string() + " --out " + (dir / "merged").string());
+  ASSERT_EQ(merge.exit_code, 0) << merge.output;
+  ASSERT_EQ(runShadelab("batch " + subs.string() + " --out " + (dir / "whole").string() + args).exit_code, 0);
+  EXPECT_EQ(gradebook(dir / "merged"), gradebook(dir / "whole"));
+  EXPECT_EQ(runShadelab("batch " + subs.string() + " --out " + (dir / "x").string() + " --shard 4/3").exit_code, 2);
+}

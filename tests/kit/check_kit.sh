@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# The student kit builds and passes its own tests on its own: `shadelab kit`
+# into a temporary folder, a fresh configure and build there, and its ctest.
+# Usage: check_kit.sh SHADELAB REPOSITORY_ROOT
+set -euo pipefail
+shadelab=$1
+root=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+"$shadelab" kit "$tmp/kit" --root "$root"
+if [[ -e "$tmp/kit/solutions" ]]; then
+  echo "check_kit: the kit holds solutions/" >&2
+  exit 1
+fi
+if grep -rqs "SHADELAB_MISTAKE\b" "$tmp/kit/exercises"; then
+  echo "check_kit: the kit's exercises mention the mistake catalogue" >&2
+  exit 1
+fi
+cmake -S "$tmp/kit" -B "$tmp/kit/build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHADELAB_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build "$tmp/kit/build" --parallel "$(nproc)"
+ctest --test-dir "$tmp/kit/build" --parallel "$(nproc)" --output-on-failure
