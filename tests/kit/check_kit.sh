@@ -7,6 +7,10 @@ shadelab=$1
 root=$2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+# mktemp makes the folder private (0700); as root the grader runs each scene as
+# an unprivileged user of its own (docs/isolation.md), which must be able to
+# read the kit's modules and scenes, as it can in any checkout.
+chmod 755 "$tmp"
 "$shadelab" kit "$tmp/kit" --root "$root"
 if [[ -e "$tmp/kit/solutions" ]]; then
   echo "check_kit: the kit holds solutions/" >&2
