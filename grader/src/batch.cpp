@@ -180,9 +180,12 @@ std::vector<std::string> sandboxPrefix(const BatchOptions& o, const fs::path& ca
   if (isolationFor(o.workers) != "bwrap") return {};
   std::vector<std::string> args = {"bwrap", "--ro-bind", "/", "/", "--dev", "/dev", "--proc", "/proc",
                                    "--tmpfs", "/tmp", "--unshare-all", "--die-with-parent", "--new-session"};
-  for (const fs::path& hidden : {o.root / "solutions", o.build_dir / "modules"})
+  // After the fresh /tmp (the repository, --out or both may live under /tmp):
+  // the repository read-only, then its instructor parts hidden again.
+  const fs::path root = fs::absolute(o.root);
+  args.insert(args.end(), {"--ro-bind", root.string(), root.string()});
+  for (const fs::path& hidden : {root / "solutions", fs::absolute(o.build_dir) / "modules"})
     if (fs::exists(hidden)) args.insert(args.end(), {"--tmpfs", hidden.string()});
-  // After the fresh /tmp: --out may well be under /tmp.
   if (cache != work) args.insert(args.end(), {"--ro-bind", cache.string(), cache.string()});
   args.insert(args.end(), {"--bind", work.string(), work.string(), "--"});
   return args;
@@ -280,6 +283,8 @@ int runBatch(const BatchOptions& o, std::ostream& out) {
     // Graded in a child process: the references it reads die with it, so the
     // next submission's workers (forked from this process) cannot find them
     // in freed memory. The record, written last, says it finished.
+    out.flush();
+    std::fflush(nullptr);  // else the child would write the parent's buffered output again
     const pid_t pid = fork();
     if (pid == 0) {
       prctl(PR_SET_PDEATHSIG, SIGKILL);  // a killed batch leaves no grading behind

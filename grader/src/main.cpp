@@ -1,13 +1,14 @@
-// The shadelab command line: list, render, grade, refs update|check.
+// The shadelab command line: list, render, grade, compare, sweep, batch (and
+// batch merge), kit, refs update|check; `view` starts the viewer.
 // Exit codes: 0 success, 1 something did not pass, 2 bad input or usage.
+#include "shadelab/atomic_file.h"
+#include "shadelab/grader/batch.h"
 #include "shadelab/grader/catalogue.h"
 #include "shadelab/grader/grade.h"
+#include "shadelab/grader/kit.h"
 #include "shadelab/grader/refs.h"
 #include "shadelab/grader/report.h"
 #include "shadelab/grader/sweep.h"
-#include "shadelab/grader/batch.h"
-#include "shadelab/grader/kit.h"
-#include "shadelab/atomic_file.h"
 
 #include <CLI/CLI.hpp>
 
