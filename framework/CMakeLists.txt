@@ -32,6 +32,7 @@ add_library(shadelab_framework STATIC
   src/image.cpp
   src/texture_images.cpp
   src/atomic_file.cpp
+  src/huge_pages.cpp
   src/meshes.cpp
   src/obj_loader.cpp
   src/json_locator.cpp

@@ -1,6 +1,7 @@
 // The shadelab command line: list, render, grade, compare, sweep, batch (and
 // batch merge), kit, refs update|check; `view` starts the viewer.
 // Exit codes: 0 success, 1 something did not pass, 2 bad input or usage.
+#include "shadelab/huge_pages.h"
 #include "shadelab/atomic_file.h"
 #include "shadelab/grader/batch.h"
 #include "shadelab/grader/catalogue.h"
@@ -26,20 +27,6 @@ using namespace shadelab;
 using namespace shadelab::grader;
 
 namespace {
-
-// Rendering's cost is dominated by page faults on fresh buffers (llvmpipe's
-// render targets, read-backs); malloc on transparent huge pages cuts grading
-// time by a third (docs/performance.md). glibc reads GLIBC_TUNABLES only at
-// start-up, so the CLI re-executes itself once with it; workers inherit it.
-void enableHugePageMalloc(char** argv) {
-  const char* tunables = std::getenv("GLIBC_TUNABLES");
-  if (tunables != nullptr && std::strstr(tunables, "glibc.malloc.hugetlb") != nullptr) return;
-  const std::string value = tunables != nullptr && *tunables != '\0'
-                                ? std::string(tunables) + ":glibc.malloc.hugetlb=1"
-                                : std::string("glibc.malloc.hugetlb=1");
-  setenv("GLIBC_TUNABLES", value.c_str(), 1);
-  execv("/proc/self/exe", argv);  // returns only on failure: then carry on without
-}
 
 fs::path executableDir() { return fs::canonical("/proc/self/exe").parent_path(); }
 
@@ -197,7 +184,7 @@ int main(int argc, char** argv) {
     std::cerr << "error: cannot start " << viewer << ": " << std::strerror(errno) << " (build the target shadelab-view)\n";
     return 2;
   }
-  enableHugePageMalloc(argv);
+  shadelab::enableHugePageMalloc(argv);  // docs/performance.md
   CLI::App app{"shadelab: color, lighting and texture exercises with automated grading"};
   app.require_subcommand(1);
   app.footer("shadelab view [SCENE...]: the interactive viewer (docs/viewer.md)");

@@ -1,6 +1,7 @@
 // shadelab-view [SCENE...]: the interactive viewer (docs/viewer.md).
 // Exit codes: 0 success, 1 no window, 2 bad input or usage, 3 a scripted run timed out.
 #include "scene_edit.h"
+#include "shadelab/huge_pages.h"
 #include "viewer.h"
 
 #include <CLI/CLI.hpp>
@@ -13,25 +14,8 @@
 
 namespace fs = std::filesystem;
 
-namespace {
-
-// As the shadelab CLI does (docs/performance.md): malloc on transparent huge
-// pages cuts the page faults that dominate rendering. glibc reads the tunable
-// only at start-up, so re-execute once with it.
-void enableHugePageMalloc(char** argv) {
-  const char* tunables = std::getenv("GLIBC_TUNABLES");
-  if (tunables != nullptr && std::strstr(tunables, "glibc.malloc.hugetlb") != nullptr) return;
-  const std::string value = tunables != nullptr && *tunables != '\0'
-                                ? std::string(tunables) + ":glibc.malloc.hugetlb=1"
-                                : std::string("glibc.malloc.hugetlb=1");
-  setenv("GLIBC_TUNABLES", value.c_str(), 1);
-  execv("/proc/self/exe", argv);  // returns only on failure: then carry on without
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
-  enableHugePageMalloc(argv);
+  shadelab::enableHugePageMalloc(argv);  // docs/performance.md
   using shadelab::viewer::View;
   shadelab::viewer::ViewerOptions o;
   o.root = SHADELAB_SOURCE_ROOT;
