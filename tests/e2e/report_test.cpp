@@ -165,3 +165,21 @@ TEST(Report, ChromiumScreenshotShowsStatusColoursAndRenders) {
   EXPECT_GT(dark, 40000) << "the renders' black backgrounds";
   EXPECT_GT(lit, 500) << "lit sphere pixels";
 }
+
+TEST(Report, SolutionsReportHasEveryFileAndOnlyPassingCards) {
+  if (!haveSolutions()) GTEST_SKIP() << "no solutions/ (student kit)";
+  ASSERT_TRUE(haveChromium()) << "chromium is missing: run scripts/setup (it installs scripts/packages.txt)";
+  const fs::path dir = tempDir("report-solutions") / "R";
+  const CommandResult run = runShadelab("grade --impl solutions --scenes '01_color/*' --report " + dir.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  for (const char* file : {"index.html", "results.json", "junit.xml", "gradescope.json"})
+    EXPECT_TRUE(fs::exists(dir / file)) << file;
+  const std::string dom = chromium("--dump-dom file://" + fs::absolute(dir / "index.html").string());
+  EXPECT_NE(dom.find("data-ready=\"yes\""), std::string::npos);
+  EXPECT_GT(count(dom, "<article class=\"card pass"), 10);
+  EXPECT_EQ(count(dom, "<article class=\"card fail"), 0);
+  const nlohmann::json gs = readJson(dir / "gradescope.json");
+  double max = 0;
+  for (const auto& t : gs["tests"]) max += t["max_score"].get<double>();
+  EXPECT_EQ(gs["score"].get<double>(), max) << "full marks";
+}
