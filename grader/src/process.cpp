@@ -63,6 +63,7 @@ CommandResult runCommand(const std::vector<std::string>& args, const CommandLimi
   int status = 0;
   waitpid(pid, &status, 0);
   if (!result.timed_out && WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
+  if (!result.timed_out && WIFSIGNALED(status)) result.signal = WTERMSIG(status);
   return result;
 }
 

@@ -17,6 +17,7 @@ struct CommandLimits {
 
 struct CommandResult {
   int exit_code = -1;  // -1: killed (timed_out says whether by the time limit)
+  int signal = 0;      // the signal that killed it, when one did (not the time limit's)
   bool timed_out = false;
   std::string output;  // stdout and stderr, at most 1 MiB
 };

@@ -15,6 +15,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// FNV-1a, 64 bits: the content hash and the shard of a student.
+constexpr std::uint64_t kFnvOffset = 1469598103934665603ull;
+std::uint64_t fnv1a(std::uint64_t h, const char* data, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) h = (h ^ static_cast<unsigned char>(data[i])) * 1099511628211ull;
+  return h;
+}
+
 bool endsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
@@ -109,10 +116,8 @@ fs::path unpackSubmission(const Submission& submission, const fs::path& into) {
 }
 
 std::string contentHash(const fs::path& exercises, const std::vector<std::string>& sources) {
-  std::uint64_t h = 1469598103934665603ull;
-  const auto mix = [&](const char* data, std::size_t n) {
-    for (std::size_t i = 0; i < n; ++i) h = (h ^ static_cast<unsigned char>(data[i])) * 1099511628211ull;
-  };
+  std::uint64_t h = kFnvOffset;
+  const auto mix = [&](const char* data, std::size_t n) { h = fnv1a(h, data, n); };
   // The listed sources and every header beside them: what the module is built from.
   std::vector<fs::path> files;
   std::error_code error;
@@ -137,9 +142,7 @@ std::string contentHash(const fs::path& exercises, const std::vector<std::string
 }
 
 int shardOf(const std::string& id, int shards) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (const char c : id) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
-  return int(h % std::uint64_t(shards));
+  return int(fnv1a(kFnvOffset, id.data(), id.size()) % std::uint64_t(shards));
 }
 
 }  // namespace shadelab::grader::detail

@@ -1,20 +1,16 @@
 #include "shadelab/grader/unit_tests.h"
 
+#include "process.h"
+
 #include <nlohmann/json.hpp>
 
-#include <fcntl.h>
-#include <signal.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstring>
 #include <fstream>
 #include <optional>
 #include <regex>
-#include <thread>
 
 namespace shadelab::grader {
 
@@ -23,47 +19,21 @@ namespace fs = std::filesystem;
 namespace {
 
 struct Run {
-  bool finished = false;  // exited (with any code) before the time limit
-  int signal = 0;         // killed by this signal
+  int signal = 0;  // killed by this signal
   std::optional<nlohmann::json> report;
 };
 
-// The program in a child process with the module named in SHADELAB_IMPL, its
-// output discarded, killed after the time limit. Student code runs in it, so
-// it gets the same rlimits as a render worker.
+// The program with the module named in SHADELAB_IMPL. Student code runs in it,
+// so it gets rlimits and a wall-clock limit like any untrusted work.
 Run runProgram(const fs::path& program, const std::vector<std::string>& arguments, const UnitTestOptions& options,
                const fs::path& json) {
-  std::vector<std::string> args = {program.string(), "--gtest_output=json:" + json.string()};
+  std::vector<std::string> args = {"env", "SHADELAB_IMPL=" + options.module.string(), program.string(),
+                                   "--gtest_output=json:" + json.string()};
   args.insert(args.end(), arguments.begin(), arguments.end());
-  const pid_t pid = fork();
-  if (pid == 0) {
-    setpgid(0, 0);
-    const int null = open("/dev/null", O_RDWR);
-    dup2(null, 0), dup2(null, 1), dup2(null, 2);
-    const rlimit core{0, 0}, cpu{rlim_t(options.timeout_seconds) + 1, rlim_t(options.timeout_seconds) + 2};
-    setrlimit(RLIMIT_CORE, &core);
-    setrlimit(RLIMIT_CPU, &cpu);
-    setenv("SHADELAB_IMPL", options.module.c_str(), 1);
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
+  const auto seconds = static_cast<unsigned long>(options.timeout_seconds) + 1;
+  const detail::CommandResult r = detail::runCommand(args, {{}, options.timeout_seconds, seconds});
   Run run;
-  if (pid < 0) return run;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(options.timeout_seconds);
-  int status = 0;
-  while (waitpid(pid, &status, WNOHANG) == 0) {
-    if (std::chrono::steady_clock::now() > deadline) {
-      kill(-pid, SIGKILL);
-      waitpid(pid, &status, 0);
-      return run;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  if (WIFSIGNALED(status)) run.signal = WTERMSIG(status);
-  run.finished = !WIFSIGNALED(status);
+  run.signal = r.signal;
   std::ifstream in(json);
   if (in) {
     try {
