@@ -458,6 +458,15 @@ std::vector<WorkerResult> renderForked(const std::vector<const Scene*>& scenes, 
   const bool drop_user = fork_options.uid_base != 0 && !options.trusted;
   if (drop_user) chmod(dir.c_str(), 0711);  // the slots' users reach their own cache folder, list nothing
 
+  // The slots' users load the module from here: its own folder may not be
+  // theirs to read (a checkout under a 0700 folder, such as mktemp -d's).
+  WorkerOptions child_options = options;
+  if (drop_user && !options.module.empty()) {
+    child_options.module = dir / "module.so";
+    fs::copy_file(options.module, child_options.module);
+    fs::permissions(child_options.module, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+  }
+
   const int slots = std::clamp(options.jobs, 1, 256);
   const rlim_t cpus = std::max(1u, std::thread::hardware_concurrency());
   const rlim_t tasks_per_scene = 64 + 4 * cpus;  // llvmpipe's and the phong pipeline's threads, and headroom
@@ -502,7 +511,7 @@ std::vector<WorkerResult> renderForked(const std::vector<const Scene*>& scenes, 
       }
       const pid_t pid = fork();
       if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
-      if (pid == 0) childMain(*scenes[next], options, setup);
+      if (pid == 0) childMain(*scenes[next], child_options, setup);
       setpgid(pid, pid);
       running[pid] = {next, slot, Clock::now() + limit, setup.file_size};
       busy[static_cast<std::size_t>(slot)] = true;

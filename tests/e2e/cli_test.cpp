@@ -259,3 +259,19 @@ TEST(Cli, UnitTestGroupsAreScoredPerTask) {
   EXPECT_EQ(status["EX1.8 interpolateSmooth"], "pass");
   EXPECT_EQ(status["EX2.1 reflect"], "not implemented");
 }
+
+// As root the grader renders each scene as an unprivileged user: a module in a
+// folder only root may enter (mktemp -d makes 0700 ones) must still be graded.
+TEST(Cli, ModuleInAPrivateFolderIsGraded) {
+  if (!haveSolutions()) GTEST_SKIP() << "no solutions/ (student kit)";
+  char private_dir[] = "/tmp/shadelab-e2e-private-XXXXXX";
+  ASSERT_NE(mkdtemp(private_dir), nullptr);
+  const fs::path module = fs::path(private_dir) / "mine.so";
+  fs::copy_file(moduleFile("shadelab_solutions"), module);
+  for (const char* sandbox : {"none", "auto"}) {
+    const CommandResult run =
+        runShadelab(std::string("grade --sandbox ") + sandbox + " --scenes 01_color/parallelogram --impl " + module.string());
+    EXPECT_EQ(run.exit_code, 0) << sandbox << ":\n" << run.output;
+  }
+  fs::remove_all(private_dir);
+}
