@@ -29,12 +29,18 @@ add_library(shadelab_framework STATIC
   src/texture_setup.cpp
   src/render.cpp
   src/implementation.cpp
+  src/remote/framing.cpp
+  src/remote/channel.cpp
+  src/remote/client.cpp
+  src/remote/server.cpp
   src/image.cpp
   src/texture_images.cpp
   src/atomic_file.cpp
   src/huge_pages.cpp
   src/meshes.cpp
   src/obj_loader.cpp
+  src/obj_check.cpp
+  src/bounded_file.cpp
   src/json_locator.cpp
   src/scene_loader.cpp)
 add_library(shadelab::framework ALIAS shadelab_framework)

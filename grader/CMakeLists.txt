@@ -4,6 +4,7 @@ add_library(shadelab_grader STATIC
   src/compare.cpp
   src/worker.cpp
   src/sandbox.cpp
+  src/isolation/jail.cpp
   src/grade.cpp
   src/report.cpp
   src/junit_report.cpp
@@ -45,6 +46,14 @@ add_executable(shadelab src/main.cpp)
 target_link_libraries(shadelab PRIVATE shadelab::grader CLI11::CLI11 shadelab::warnings)
 target_compile_definitions(shadelab PRIVATE SHADELAB_SOURCE_ROOT="${SHADELAB_SOURCE_ROOT}")
 set_target_properties(shadelab PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
+# The unit-test server: loads a submission's module inside the sandbox and
+# answers the trusted unit-test programs' calls (grader/src/isolation/).
+add_executable(shadelab_unit_server src/isolation/unit_server_main.cpp)
+target_link_libraries(shadelab_unit_server PRIVATE shadelab::framework shadelab::warnings)
+set_target_properties(shadelab_unit_server PROPERTIES
+  OUTPUT_NAME shadelab-unit-server RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
+add_dependencies(shadelab shadelab_unit_server)
+
 # The implementation modules must exist before the CLI is useful.
 add_dependencies(shadelab shadelab_exercises)
 if(TARGET shadelab_solutions)

@@ -33,7 +33,7 @@ using Limits = std::numeric_limits<float>;
 // EX01_TEST(EX1_5_floatToUnorm8, Name) { ... uses `ex01` (const Ex01Table&) ... }
 #define EX01_TEST(suite, name)                                                                  \
   void suite##_##name##_Body(const Ex01Table& ex01);                                            \
-  TEST(suite, name) { unit::runGuarded(#suite, &Implementation::ex01, suite##_##name##_Body); } \
+  TEST(suite, name) { unit::runGuarded(#suite, &unit::Loaded::ex01, suite##_##name##_Body); } \
   void suite##_##name##_Body(const Ex01Table& ex01)
 
 // ---- how failures name their inputs ------------------------------------------
@@ -379,19 +379,7 @@ EX01_TEST(EX1_8_interpolateSmooth, MatchesWeightedSumOnRandomInputs) {
 
 // EX1.1-EX1.4 issue GL calls and need a context; the scene grading covers
 // them. Here only the table is checked.
-TEST(EX1_GL_table, EveryEntryIsSet) {
-  const unit::Loaded& l = unit::loaded();
-  ASSERT_TRUE(l.impl != nullptr) << "cannot load " << unit::modulePath() << ": " << l.error;
-  const Ex01Table& t = l.impl->ex01();
-  EXPECT_NE(t.drawParallelogram, nullptr) << "EX1.1 drawParallelogram";
-  EXPECT_NE(t.drawColoredMesh3f, nullptr) << "EX1.2 drawColoredMesh3f";
-  EXPECT_NE(t.drawColoredMesh3ub, nullptr) << "EX1.3 drawColoredMesh3ub";
-  EXPECT_NE(t.setShadeModel, nullptr) << "EX1.4 setShadeModel";
-  EXPECT_NE(t.floatToUnorm8, nullptr) << "EX1.5 floatToUnorm8";
-  EXPECT_NE(t.unorm8ToFloat, nullptr) << "EX1.6 unorm8ToFloat";
-  EXPECT_NE(t.provokingVertex, nullptr) << "EX1.7 provokingVertex";
-  EXPECT_NE(t.interpolateSmooth, nullptr) << "EX1.8 interpolateSmooth";
-}
+UNIT_TABLE_TEST(EX1_GL_table, ex01, SHADELAB_EX01_FUNCTIONS)
 
 }  // namespace
 }  // namespace shadelab

@@ -60,7 +60,7 @@ void reseed();
   void suite##_##name##_Body(const Ex02Table& ex02);                        \
   TEST(suite, name) {                                                       \
     reseed();                                                               \
-    unit::runGuarded(#suite, &Implementation::ex02, suite##_##name##_Body); \
+    unit::runGuarded(#suite, &unit::Loaded::ex02, suite##_##name##_Body); \
   }                                                                         \
   void suite##_##name##_Body(const Ex02Table& ex02)
 
@@ -1532,26 +1532,7 @@ EX02_TEST(EX2_10_normalMatrix, KeepsNormalsPerpendicular) {
 
 // EX2.11-EX2.15 issue GL calls and need a context; the scene grading covers
 // them. Here only the table is checked.
-TEST(EX2_GL_table, EveryEntryIsSet) {
-  const unit::Loaded& l = unit::loaded();
-  ASSERT_TRUE(l.impl != nullptr) << "cannot load " << unit::modulePath() << ": " << l.error;
-  const Ex02Table& t = l.impl->ex02();
-  EXPECT_NE(t.reflect, nullptr) << "EX2.1 reflect";
-  EXPECT_NE(t.lambert, nullptr) << "EX2.2 lambert";
-  EXPECT_NE(t.phongSpecular, nullptr) << "EX2.3 phongSpecular";
-  EXPECT_NE(t.blinnSpecular, nullptr) << "EX2.4 blinnSpecular";
-  EXPECT_NE(t.distanceAttenuation, nullptr) << "EX2.5 distanceAttenuation";
-  EXPECT_NE(t.spotlightFactor, nullptr) << "EX2.6 spotlightFactor";
-  EXPECT_NE(t.shade, nullptr) << "EX2.7 shade";
-  EXPECT_NE(t.faceNormal, nullptr) << "EX2.8 faceNormal";
-  EXPECT_NE(t.smoothNormals, nullptr) << "EX2.9 smoothNormals";
-  EXPECT_NE(t.normalMatrix, nullptr) << "EX2.10 normalMatrix";
-  EXPECT_NE(t.enableLighting, nullptr) << "EX2.11 enableLighting";
-  EXPECT_NE(t.setLightModel, nullptr) << "EX2.12 setLightModel";
-  EXPECT_NE(t.setLight, nullptr) << "EX2.13 setLight";
-  EXPECT_NE(t.setMaterial, nullptr) << "EX2.14 setMaterial";
-  EXPECT_NE(t.drawLitMesh, nullptr) << "EX2.15 drawLitMesh";
-}
+UNIT_TABLE_TEST(EX2_GL_table, ex02, SHADELAB_EX02_FUNCTIONS)
 
 }  // namespace
 }  // namespace shadelab

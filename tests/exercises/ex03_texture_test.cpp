@@ -78,7 +78,7 @@ void reseed();
   void suite##_##name##_Body(const Ex03Table& ex03);                        \
   TEST(suite, name) {                                                       \
     reseed();                                                               \
-    unit::runGuarded(#suite, &Implementation::ex03, suite##_##name##_Body); \
+    unit::runGuarded(#suite, &unit::Loaded::ex03, suite##_##name##_Body); \
   }                                                                         \
   void suite##_##name##_Body(const Ex03Table& ex03)
 
@@ -1544,26 +1544,7 @@ EX03_TEST(EX3_11_cubeMapFace, RandomMatchesTable) {
 
 // EX3.12-EX3.15 issue GL calls and need a context; the scene grading covers
 // them. Here only the table is checked.
-TEST(EX3_GL_table, EveryEntryIsSet) {
-  const unit::Loaded& l = unit::loaded();
-  ASSERT_TRUE(l.impl != nullptr) << "cannot load " << unit::modulePath() << ": " << l.error;
-  const Ex03Table& t = l.impl->ex03();
-  EXPECT_NE(t.wrapIndex, nullptr) << "EX3.1 wrapIndex";
-  EXPECT_NE(t.sampleNearest, nullptr) << "EX3.2 sampleNearest";
-  EXPECT_NE(t.sampleBilinear, nullptr) << "EX3.3 sampleBilinear";
-  EXPECT_NE(t.halveTexture, nullptr) << "EX3.4 halveTexture";
-  EXPECT_NE(t.levelOfDetail, nullptr) << "EX3.5 levelOfDetail";
-  EXPECT_NE(t.sampleTexture, nullptr) << "EX3.6 sampleTexture";
-  EXPECT_NE(t.nearestPowerOfTwo, nullptr) << "EX3.7 nearestPowerOfTwo";
-  EXPECT_NE(t.scaleImage, nullptr) << "EX3.8 scaleImage";
-  EXPECT_NE(t.sphereMapping, nullptr) << "EX3.9 sphereMapping";
-  EXPECT_NE(t.textureEnvironment, nullptr) << "EX3.10 textureEnvironment";
-  EXPECT_NE(t.cubeMapFace, nullptr) << "EX3.11 cubeMapFace";
-  EXPECT_NE(t.createTexture, nullptr) << "EX3.12 createTexture";
-  EXPECT_NE(t.setTextureEnvironment, nullptr) << "EX3.13 setTextureEnvironment";
-  EXPECT_NE(t.drawTexturedMesh, nullptr) << "EX3.14 drawTexturedMesh";
-  EXPECT_NE(t.createCubeMap, nullptr) << "EX3.15 createCubeMap";
-}
+UNIT_TABLE_TEST(EX3_GL_table, ex03, SHADELAB_EX03_FUNCTIONS)
 
 }  // namespace
 }  // namespace shadelab

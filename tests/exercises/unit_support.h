@@ -1,5 +1,13 @@
-// Shared by the exercise unit tests: the module under test, loaded once, and a
+// Shared by the exercise unit tests: the tables under test, found once, and a
 // guard that turns a stub's NotImplemented into one clear failure.
+//
+// Two ways to reach the functions, with the same assertions:
+// - in process (students, CI): the module at SHADELAB_IMPL, else SHADELAB_UNIT_IMPL,
+//   loaded with dlopen;
+// - through the proxy (the grader, SHADELAB_UNIT_SERVER set): this program
+//   never loads student code; each call goes to a sandboxed server and its
+//   answer comes back as bytes (shadelab/module/remote.h). The verdict, this
+//   program's report, is then written by trusted code only.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -11,6 +19,7 @@
 #include <string>
 
 #include "shadelab/implementation.h"
+#include "shadelab/module/remote.h"
 
 namespace unit {
 
@@ -22,18 +31,33 @@ inline std::filesystem::path modulePath() {
                                         : std::filesystem::path(SHADELAB_UNIT_IMPL);
 }
 
-// Loaded once, on first use (not during test discovery). Null with `error` set
-// when the module cannot be loaded.
+// Found once, on first use (not during test discovery). The tables are null
+// with `error` set when the module cannot be loaded.
 struct Loaded {
+#define UNIT_TABLE_POINTER(number, ns, Table, FUNCTIONS) const shadelab::Table* ns = nullptr;
+  SHADELAB_EXERCISES(UNIT_TABLE_POINTER)
+#undef UNIT_TABLE_POINTER
+  bool remote = false;
   std::unique_ptr<shadelab::Implementation> impl;
   std::string error;
+  std::string where() const { return remote ? std::string("the unit-test server") : modulePath().string(); }
 };
 
 inline const Loaded& loaded() {
   static const Loaded result = [] {
     Loaded l;
     try {
-      l.impl = shadelab::Implementation::load(modulePath());
+      if ((l.remote = shadelab::remote::configureServerFromEnvironment())) {
+        const auto& proxy = shadelab::remote::proxyTables();
+#define UNIT_TABLE_FROM_PROXY(number, ns, Table, FUNCTIONS) l.ns = &proxy.ns;
+        SHADELAB_EXERCISES(UNIT_TABLE_FROM_PROXY)
+#undef UNIT_TABLE_FROM_PROXY
+      } else {
+        l.impl = shadelab::Implementation::load(modulePath());
+#define UNIT_TABLE_FROM_MODULE(number, ns, Table, FUNCTIONS) l.ns = &l.impl->ns();
+        SHADELAB_EXERCISES(UNIT_TABLE_FROM_MODULE)
+#undef UNIT_TABLE_FROM_MODULE
+      }
     } catch (const std::exception& e) {
       l.error = e.what();
     }
@@ -42,19 +66,26 @@ inline const Loaded& loaded() {
   return result;
 }
 
-// Runs one test body against one of the module's tables. A NotImplemented
-// thrown by the module skips the test, naming the function (a student's kit
-// shows what is still to do, apart from what is wrong; the grader scores a
-// skipped test as "not implemented", 0 points); any other exception is one
-// failure naming the test's tag. Assertions inside work as usual.
+// The marker the grader looks for (grader/src/unit_tests.cpp): the call never
+// came back properly, so the whole group scores 0 as a crash or a timeout.
+inline constexpr const char* kServerFailure = "[unit-test server] ";
+
+// Runs one test body against one of the tables. A NotImplemented thrown by
+// the module skips the test, naming the function (a student's kit shows what
+// is still to do, apart from what is wrong; the grader scores a skipped test
+// as "not implemented", 0 points); any other exception is one failure naming
+// the test's tag. Assertions inside work as usual.
 template <typename Table, typename Body>
-void runGuarded(const char* tag, const Table& (shadelab::Implementation::*table)() const, Body body) {
+void runGuarded(const char* tag, const Table* Loaded::*table, Body body) {
   const Loaded& l = loaded();
-  ASSERT_TRUE(l.impl != nullptr) << "cannot load " << modulePath() << ": " << l.error;
+  ASSERT_TRUE(l.*table != nullptr) << "cannot load " << l.where() << ": " << l.error;
+  if (l.remote) shadelab::remote::enterGroup(tag);
   try {
-    body(((*l.impl).*table)());
+    body(*(l.*table));
   } catch (const shadelab::NotImplemented& e) {
     GTEST_SKIP() << e.function() << " is not implemented";
+  } catch (const shadelab::remote::CallFailed& e) {
+    ADD_FAILURE() << kServerFailure << e.what();
   } catch (const std::exception& e) {
     ADD_FAILURE() << tag << " threw an exception: " << e.what();
   } catch (...) {
@@ -63,3 +94,15 @@ void runGuarded(const char* tag, const Table& (shadelab::Implementation::*table)
 }
 
 }  // namespace unit
+
+// TEST(EXn_GL_table, EveryEntryIsSet) for one exercise: every function of its
+// declaration (shadelab/module/exNN_table.h) has an entry.
+#define UNIT_EXPECT_ENTRY(tag, name, track) EXPECT_NE(t->name, nullptr) << #tag " " #name;
+#define UNIT_TABLE_TEST(suite, ns, FUNCTIONS)                                   \
+  TEST(suite, EveryEntryIsSet) {                                                \
+    const unit::Loaded& l = unit::loaded();                                     \
+    if (l.remote) GTEST_SKIP() << "the module's own table is in the sandboxed server"; \
+    ASSERT_TRUE(l.ns != nullptr) << "cannot load " << l.where() << ": " << l.error; \
+    const auto* t = l.ns;                                                       \
+    FUNCTIONS(UNIT_EXPECT_ENTRY)                                                \
+  }

@@ -1,21 +1,30 @@
 // Framework internals: students need not read this.
-// The table through which the host calls an implementation module's exercise-01
-// functions. framework/module/ex01_entry.cpp fills it inside each module.
+// Exercise 01's functions, declared once: the table through which the host
+// calls a module, the module's entry (framework/module/ex01_entry.cpp), the
+// unit-test proxy (shadelab/module/remote.h) and the list of tags all come
+// from SHADELAB_EX01_FUNCTIONS. Add a function here and in its contract header.
 #pragma once
 
 #include "shadelab/api/ex01_color.h"
 
+// X(tag, name, track): track Gl = it issues GL calls (graded by scenes only),
+// Math = plain C++ (graded by scenes and by unit tests).
+#define SHADELAB_EX01_FUNCTIONS(X)    \
+  X(EX1_1, drawParallelogram, Gl)     \
+  X(EX1_2, drawColoredMesh3f, Gl)     \
+  X(EX1_3, drawColoredMesh3ub, Gl)    \
+  X(EX1_4, setShadeModel, Gl)         \
+  X(EX1_5, floatToUnorm8, Math)       \
+  X(EX1_6, unorm8ToFloat, Math)       \
+  X(EX1_7, provokingVertex, Math)     \
+  X(EX1_8, interpolateSmooth, Math)
+
 namespace shadelab {
 
 struct Ex01Table {
-  decltype(&ex01::drawParallelogram) drawParallelogram;
-  decltype(&ex01::drawColoredMesh3f) drawColoredMesh3f;
-  decltype(&ex01::drawColoredMesh3ub) drawColoredMesh3ub;
-  decltype(&ex01::setShadeModel) setShadeModel;
-  decltype(&ex01::floatToUnorm8) floatToUnorm8;
-  decltype(&ex01::unorm8ToFloat) unorm8ToFloat;
-  decltype(&ex01::provokingVertex) provokingVertex;
-  decltype(&ex01::interpolateSmooth) interpolateSmooth;
+#define SHADELAB_TABLE_FIELD(tag, name, track) decltype(&ex01::name) name = nullptr;
+  SHADELAB_EX01_FUNCTIONS(SHADELAB_TABLE_FIELD)
+#undef SHADELAB_TABLE_FIELD
 };
 
 }  // namespace shadelab

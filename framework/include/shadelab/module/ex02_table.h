@@ -1,27 +1,34 @@
 // Framework internals: students need not read this.
-// The table through which the host calls a module's exercise-02 functions.
+// Exercise 02's functions, declared once (see ex01_table.h for what is made
+// from the list).
 #pragma once
 
 #include "shadelab/api/ex02_lighting.h"
 
+// X(tag, name, track), as in ex01_table.h.
+#define SHADELAB_EX02_FUNCTIONS(X)     \
+  X(EX2_1, reflect, Math)              \
+  X(EX2_2, lambert, Math)              \
+  X(EX2_3, phongSpecular, Math)        \
+  X(EX2_4, blinnSpecular, Math)        \
+  X(EX2_5, distanceAttenuation, Math)  \
+  X(EX2_6, spotlightFactor, Math)      \
+  X(EX2_7, shade, Math)                \
+  X(EX2_8, faceNormal, Math)           \
+  X(EX2_9, smoothNormals, Math)        \
+  X(EX2_10, normalMatrix, Math)        \
+  X(EX2_11, enableLighting, Gl)        \
+  X(EX2_12, setLightModel, Gl)         \
+  X(EX2_13, setLight, Gl)              \
+  X(EX2_14, setMaterial, Gl)           \
+  X(EX2_15, drawLitMesh, Gl)
+
 namespace shadelab {
 
 struct Ex02Table {
-  decltype(&ex02::reflect) reflect;
-  decltype(&ex02::lambert) lambert;
-  decltype(&ex02::phongSpecular) phongSpecular;
-  decltype(&ex02::blinnSpecular) blinnSpecular;
-  decltype(&ex02::distanceAttenuation) distanceAttenuation;
-  decltype(&ex02::spotlightFactor) spotlightFactor;
-  decltype(&ex02::shade) shade;
-  decltype(&ex02::faceNormal) faceNormal;
-  decltype(&ex02::smoothNormals) smoothNormals;
-  decltype(&ex02::normalMatrix) normalMatrix;
-  decltype(&ex02::enableLighting) enableLighting;
-  decltype(&ex02::setLightModel) setLightModel;
-  decltype(&ex02::setLight) setLight;
-  decltype(&ex02::setMaterial) setMaterial;
-  decltype(&ex02::drawLitMesh) drawLitMesh;
+#define SHADELAB_TABLE_FIELD(tag, name, track) decltype(&ex02::name) name = nullptr;
+  SHADELAB_EX02_FUNCTIONS(SHADELAB_TABLE_FIELD)
+#undef SHADELAB_TABLE_FIELD
 };
 
 }  // namespace shadelab

@@ -1,0 +1,15 @@
+// Framework internals: students need not read this.
+// Every exercise, declared once: X(number, ns, Table, FUNCTIONS) where ns is
+// the API namespace (shadelab::ns), Table its function table and FUNCTIONS
+// the X-macro list of its functions (shadelab/module/exNN_table.h). A new
+// exercise is one line here plus its exNN_table.h, contract and sources.
+#pragma once
+
+#include "shadelab/module/ex01_table.h"
+#include "shadelab/module/ex02_table.h"
+#include "shadelab/module/ex03_table.h"
+
+#define SHADELAB_EXERCISES(X)                            \
+  X(1, ex01, Ex01Table, SHADELAB_EX01_FUNCTIONS)         \
+  X(2, ex02, Ex02Table, SHADELAB_EX02_FUNCTIONS)         \
+  X(3, ex03, Ex03Table, SHADELAB_EX03_FUNCTIONS)
