@@ -5,7 +5,9 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace shadelab {
 
@@ -27,17 +29,48 @@ void quantizeToUnorm8(Image& image) {
   for (float& v : image.pixels) v = toUnorm8(v) / 255.0f;
 }
 
+namespace {
+
+// The header's promises, checked before a pixel is allocated: a 60-byte PNG
+// can declare 60000 x 60000 pixels (57 GB as floats).
+void checkImageSpec(const std::filesystem::path& file, const OIIO::ImageSpec& spec) {
+  const std::string name = file.string();
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) throw ImageError(name + ": image has no pixels");
+  const std::string size = std::to_string(spec.width) + "x" + std::to_string(spec.height);
+  if (spec.width > kMaxImageSide || spec.height > kMaxImageSide ||
+      std::int64_t(spec.width) * spec.height > kMaxImagePixels)
+    throw ImageError(name + ": the image is " + size + " pixels; at most " + std::to_string(kMaxImageSide) +
+                     " on a side and " + std::to_string(kMaxImagePixels) +
+                     " pixels in all (4096x4096) are read: make it smaller");
+  if (spec.depth > 1)
+    throw ImageError(name + ": the image is a volume (" + size + "x" + std::to_string(spec.depth) +
+                     "); give a flat image");
+  if (spec.nchannels > kMaxImageChannels)
+    throw ImageError(name + ": the image has " + std::to_string(spec.nchannels) + " channels; at most " +
+                     std::to_string(kMaxImageChannels) + " are read (RGBA are used)");
+}
+
+}  // namespace
+
 Image readImage(const std::filesystem::path& file) {
+  // Only plain files: a FIFO would block, /dev/zero has no end.
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(file, error))
+    throw ImageError(file.string() + (std::filesystem::exists(file, error)
+                                          ? ": cannot read image: not a regular file (a device, FIFO or folder)"
+                                          : ": cannot read image: no such file"));
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);  // keep PNG's straight alpha as it is
   auto input = OIIO::ImageInput::open(file.string(), &config);
   if (!input)
     throw ImageError(file.string() + ": cannot read image: " + OIIO::geterror());
   const OIIO::ImageSpec& spec = input->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-    throw ImageError(file.string() + ": image has no pixels");
-  const int channels = spec.nchannels;
-  std::vector<float> raw(static_cast<std::size_t>(spec.width) * spec.height * channels);
+  checkImageSpec(file, spec);
+  // Only the channels used (gray, gray + alpha, RGB, RGBA): an image's extra
+  // channels are not even decoded into memory.
+  const int channels = std::min(spec.nchannels, 4);
+  const std::size_t count = static_cast<std::size_t>(spec.width) * spec.height;
+  std::vector<float> raw(count * channels);
   if (spec.format == OIIO::TypeDesc::UINT8) {
     // k / 255.0f exactly, as quantizeToUnorm8 (OIIO multiplies by 1/255).
     std::vector<unsigned char> bytes(raw.size());
@@ -46,15 +79,23 @@ Image readImage(const std::filesystem::path& file) {
     for (std::size_t i = 0; i < raw.size(); ++i) raw[i] = static_cast<float>(bytes[i]) / 255.0f;
   } else if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, raw.data()))
     throw ImageError(file.string() + ": cannot decode image: " + input->geterror());
-  Image image(spec.width, spec.height, {0, 0, 0, 1});
-  for (std::size_t p = 0; p < static_cast<std::size_t>(spec.width) * spec.height; ++p) {
+  Image image;
+  image.width = spec.width;
+  image.height = spec.height;
+  if (channels == 4) {
+    image.pixels = std::move(raw);  // already RGBA: no second copy
+    return image;
+  }
+  image.pixels.resize(count * 4);
+  for (std::size_t p = 0; p < count; ++p) {
     const float* src = &raw[p * channels];
     float* dst = &image.pixels[p * 4];
     if (channels < 3) {  // gray or gray + alpha
       dst[0] = dst[1] = dst[2] = src[0];
-      if (channels == 2) dst[3] = src[1];
+      dst[3] = channels == 2 ? src[1] : 1.0f;
     } else {
-      for (int c = 0; c < std::min(channels, 4); ++c) dst[c] = src[c];
+      for (int c = 0; c < 3; ++c) dst[c] = src[c];
+      dst[3] = 1.0f;
     }
   }
   return image;

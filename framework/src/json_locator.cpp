@@ -76,6 +76,27 @@ void appendUtf8(std::string& out, std::uint32_t cp) {
   }
 }
 
+// The offset of the first '{' or '[' (outside strings) that opens level
+// kMaxJsonDepth + 1, or npos. Runs before any parser: it allocates nothing.
+std::size_t firstTooDeep(const std::string& s, std::size_t begin) {
+  int depth = 0;
+  bool in_string = false;
+  for (std::size_t i = begin; i < s.size(); ++i) {
+    const char c = s[i];
+    if (in_string) {
+      if (c == '\\') ++i;  // skips the escaped character, a quote included
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '{' || c == '[') {
+      if (++depth > kMaxJsonDepth) return i;
+    } else if (c == '}' || c == ']') {
+      --depth;
+    }
+  }
+  return std::string::npos;
+}
+
 }  // namespace
 
 JsonLocator::JsonLocator(std::string text) : text_(std::move(text)) {
@@ -84,6 +105,12 @@ JsonLocator::JsonLocator(std::string text) : text_(std::move(text)) {
     if (text_[i] == '\n') line_starts_.push_back(i + 1);
   }
   if (text_.starts_with("\xEF\xBB\xBF")) begin_ = 3;
+  if (const std::size_t deep = firstTooDeep(text_, begin_); deep != std::string::npos) {
+    throw JsonSyntaxError(positionOfOffset(deep),
+                          "nesting deeper than " + std::to_string(kMaxJsonDepth) +
+                              " levels (objects and arrays inside each other); a scene needs a handful, "
+                              "so look for brackets that were never closed or a file generated wrongly");
+  }
 
   SyntaxCheck check;
   if (!json::sax_parse(text_, &check)) {

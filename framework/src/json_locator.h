@@ -33,10 +33,15 @@ class JsonSyntaxError : public std::runtime_error {
   TextPosition position_;
 };
 
+// Objects and arrays nested deeper than this are refused before anything is
+// parsed: a scene needs about 5 levels, and a hostile file nested 100,000 deep
+// would otherwise cost gigabytes (every level's JSON pointer is kept).
+inline constexpr int kMaxJsonDepth = 64;
+
 class JsonLocator {
  public:
   // Parses `text` (strict JSON: no comments, no trailing commas; a UTF-8 BOM is
-  // skipped). Throws JsonSyntaxError.
+  // skipped). Throws JsonSyntaxError, also for nesting deeper than kMaxJsonDepth.
   explicit JsonLocator(std::string text);
 
   const nlohmann::json& root() const { return root_; }

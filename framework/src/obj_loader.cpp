@@ -1,6 +1,9 @@
 // Framework internals: students need not read this.
 #include "shadelab/meshes.h"
 
+#include "bounded_file.h"
+#include "obj_check.h"
+
 #include <tiny_obj_loader.h>
 
 #include <array>
@@ -12,6 +15,14 @@
 
 namespace shadelab::meshes {
 namespace {
+
+namespace fs = std::filesystem;
+
+// An OBJ of 16 MiB is a few hundred thousand triangles, far more than any
+// exercise draws; loading one costs a few hundred MB at most (measured in
+// docs/isolation.md). A material file holds a few lines per material.
+constexpr std::uintmax_t kMaxObjBytes = 16u << 20;
+constexpr std::uintmax_t kMaxMtlBytes = 1u << 20;
 
 // tinyobjloader's messages are newline-separated, with blank lines between.
 std::string oneLine(const std::string& text) {
@@ -35,6 +46,35 @@ Vec3 safeNormalize(Vec3 v) {
   return length > 0.0f && std::isfinite(length) ? v / length : Vec3(0, 0, 1);
 }
 
+bool hasParentStep(const fs::path& path) {
+  for (const auto& part : path)
+    if (part == "..") return true;
+  return false;
+}
+
+// The bytes of `file`, which must be a regular file of at most `limit` bytes
+// whose real path (symbolic links followed) lies inside `folder`: a mesh must
+// not read /dev/zero, a FIFO or a file elsewhere on the grader's machine.
+// `who` starts every message (the file, or the OBJ line naming it).
+std::string readInside(const fs::path& file, const fs::path& folder, std::uintmax_t limit, const std::string& who) {
+  std::error_code error;
+  const fs::path real = fs::canonical(file, error);
+  if (error) {
+    throw MeshError(who + ": " + (fs::exists(fs::symlink_status(file, error)) ? "a symbolic link that leads nowhere"
+                                                                               : std::string("no such file")));
+  }
+  const fs::path real_folder = fs::canonical(folder, error);
+  const fs::path inside = real.lexically_relative(real_folder);
+  if (error || inside.empty() || *inside.begin() == "..")
+    throw MeshError(who + ": the file lies outside " + folder.string() + " (it is, or passes through, " +
+                    "a symbolic link to " + real.string() + "); keep meshes and their .mtl files in that folder");
+  try {
+    return shadelab::detail::readBoundedFile(real, limit);
+  } catch (const shadelab::detail::BoundedReadError& e) {
+    throw MeshError(who + ": " + e.what());
+  }
+}
+
 Vec3 element3(const std::vector<tinyobj::real_t>& values, int index) {
   const auto i = std::size_t(index) * 3;
   return Vec3(values[i], values[i + 1], values[i + 2]);
@@ -42,16 +82,37 @@ Vec3 element3(const std::vector<tinyobj::real_t>& values, int index) {
 
 }  // namespace
 
-Mesh loadObj(const std::filesystem::path& file) {
+Mesh loadObj(const std::filesystem::path& file, const std::filesystem::path& allowed_folder) {
   const std::string name = file.string();
   const auto fail = [&](const std::string& what) { throw MeshError(name + ": " + what); };
+  const fs::path folder = allowed_folder.empty() ? (file.has_parent_path() ? file.parent_path() : ".") : allowed_folder;
+
+  const std::string obj_text = readInside(file, folder, kMaxObjBytes, name);
+  const auto mtl_references = detail::checkObjText(obj_text, name);
+  // Materials are parsed (tinyobjloader wants them) but not used: only the
+  // first file each mtllib line names that exists is read, as tinyobjloader
+  // would, and it must be a small plain file inside the folder too.
+  std::string mtl_text;
+  bool found = false;
+  for (const auto& [mtl, line] : mtl_references) {
+    const std::string where = name + ":" + std::to_string(line) + ": error: mtllib \"" + mtl + "\"";
+    const fs::path relative(mtl);
+    if (relative.is_absolute() || hasParentStep(relative))
+      throw MeshError(where + ": a material file must be a relative path inside " + folder.string() +
+                      " (no '/' at the start, no '..')");
+    const fs::path path = file.parent_path() / relative;
+    std::error_code error;
+    if (found || !fs::exists(fs::symlink_status(path, error))) continue;  // tinyobjloader warns and goes on
+    mtl_text = readInside(path, folder, kMaxMtlBytes, where);
+    found = true;
+  }
 
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   // Colors only when every vertex has them; otherwise we fall back to white.
   config.vertex_color = false;
   tinyobj::ObjReader reader;
-  if (!reader.ParseFromFile(name, config)) fail(oneLine(reader.Error()));
+  if (!reader.ParseFromString(obj_text, mtl_text, config)) fail(oneLine(reader.Error()));
   // tinyobjloader reports out-of-range indices only as warnings, and silently
   // drops quads that have them, so those warnings must count as errors here.
   const std::string& warning = reader.Warning();

@@ -69,6 +69,7 @@
 #include <utility>
 #include <vector>
 
+#include "bounded_file.h"
 #include "json_locator.h"
 #include "shadelab/meshes.h"
 #include "shadelab/scene.h"
@@ -128,6 +129,9 @@ using nlohmann::json;
 constexpr int kMaxSize = 4096;   // image width and height
 constexpr int kMaxCount = 4096;  // mesh generator counts, as meshes.cpp allows
 constexpr std::size_t kMaxLights = 8;
+// Scene and grading.json files are read whole before parsing; the largest
+// scene is about 2 KB, so this only stops the wrong file (or a hostile one).
+constexpr std::uintmax_t kMaxJsonFileBytes = 4u << 20;
 
 // A value of the document with its JSON pointer (for positions) and its path as
 // the messages spell it, e.g. "objects[0].material.shininess".
@@ -729,7 +733,7 @@ Texture8 Loader::parseTextureImage(const Node& node, std::string& description, t
     const std::string given = string(*f);
     const fs::path path = fs::path(given).is_absolute() ? fs::path(given) : file_.parent_path() / given;
     std::error_code error;
-    if (given.empty() || !fs::is_regular_file(path, error))
+    if (given.empty() || !fs::exists(path, error))
       fail(*f, "cannot find the texture image " + inQuotes(given) + " (looked for " + inQuotes(path.string()) +
                    "); a relative path starts at the scene file's folder");
     description = path.filename().string();
@@ -868,13 +872,20 @@ std::string Loader::parseMesh(const Node& node, Object& object) const {
         const Node file_node = *member(node, "file");
         const std::string relative = string(file_node);
         const fs::path path = file_.parent_path() / relative;
+        // Meshes come from the scene's folder (or below it) only; loadObj also
+        // checks where symbolic links lead, for the OBJ and its .mtl files.
+        const fs::path given(relative);
+        if (given.is_absolute() || std::find(given.begin(), given.end(), "..") != given.end()) {
+          fail(file_node, "the OBJ file " + inQuotes(relative) + " must be inside the scene file's folder: " +
+                              "give a relative path without '..', e.g. \"models/bunny.obj\"");
+        }
         std::error_code error;
-        if (relative.empty() || !fs::is_regular_file(path, error)) {
+        if (relative.empty() || !fs::exists(path, error)) {
           fail(file_node, "cannot find the OBJ file " + inQuotes(relative) + " (looked for " +
                               inQuotes(path.string()) + "); the path is relative to the scene file's folder");
         }
         description = relative;
-        mesh = meshes::loadObj(path);
+        mesh = meshes::loadObj(path, file_.parent_path().empty() ? fs::path(".") : file_.parent_path());
         break;
       }
     }
@@ -1103,17 +1114,15 @@ JsonLocator parseJsonFile(const fs::path& file, const char* what) {
   if (fs::is_directory(file, error)) {
     throw SceneError(file, 0, 0, std::string("this is a folder; give the path of a ") + what + " (.json)");
   }
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    throw SceneError(file, 0, 0,
-                     fs::exists(file, error) ? "cannot read the file (check its permissions)"
-                                             : std::string("no such ") + what);
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw SceneError(file, 0, 0, "cannot read the file");
+  std::string text;
   try {
-    return JsonLocator(std::move(text).str());
+    text = detail::readBoundedFile(file, kMaxJsonFileBytes);
+  } catch (const detail::BoundedReadError& e) {
+    throw SceneError(file, 0, 0,
+                     e.reason == detail::BoundedReadError::Reason::Missing ? std::string("no such ") + what : e.what());
+  }
+  try {
+    return JsonLocator(std::move(text));
   } catch (const detail::JsonSyntaxError& syntax) {
     throw SceneError(file, syntax.position().line, syntax.position().column,
                      std::string("invalid JSON: ") + syntax.what());

@@ -3,6 +3,7 @@
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -13,11 +14,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <iterator>
 #include <limits>
 #include <random>
 #include <string>
 #include <vector>
+
+#include "../support/child_run.h"
 
 namespace shadelab {
 namespace {
@@ -380,6 +384,99 @@ TEST_F(ImageFileTest, EmptyImageIsRefused) {
   expectImageError(file, [&] { writeImage(file, Image(0, 5)); }, "writeImage of a 0 x 5 image");
   EXPECT_FALSE(fs::exists(file)) << "an empty image was written to " << file;
   EXPECT_TRUE(listing().empty()) << "directory after refused writes: " << joined(listing());
+}
+
+// ---- bounds on what a file may claim ---------------------------------------------
+
+std::uint32_t crc32(const std::string& bytes) {
+  std::uint32_t crc = 0xFFFFFFFFu;
+  for (const char c : bytes) {
+    crc ^= static_cast<unsigned char>(c);
+    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+  }
+  return ~crc;
+}
+
+std::string bigEndian(std::uint32_t v) {
+  return {char(v >> 24), char(v >> 16), char(v >> 8), char(v)};
+}
+
+std::string pngChunk(const std::string& type, const std::string& data) {
+  return bigEndian(std::uint32_t(data.size())) + type + data + bigEndian(crc32(type + data));
+}
+
+// A valid PNG header (8-bit RGBA) declaring width x height, with one tiny
+// IDAT (an empty zlib stream): a few dozen bytes that promise any size.
+void writePngHeader(const fs::path& file, std::uint32_t width, std::uint32_t height) {
+  const std::string ihdr = bigEndian(width) + bigEndian(height) + std::string("\x08\x06\x00\x00\x00", 5);
+  const std::string png = std::string("\x89PNG\r\n\x1a\n", 8) + pngChunk("IHDR", ihdr) +
+                          pngChunk("IDAT", std::string("\x78\x9c\x03\x00\x00\x00\x00\x01", 8)) +
+                          pngChunk("IEND", "");
+  std::ofstream(file, std::ios::binary) << png;
+}
+
+// readImage(file) in a child: it must throw an ImageError naming the file and
+// each of `mentions`, and stay far below the memory the header asks for.
+void expectRefusedWithin(const fs::path& file, std::initializer_list<std::string> mentions, long max_mib = 300) {
+  const auto run = testing::runInChild([&] {
+    try {
+      readImage(file);
+    } catch (const ImageError& e) {
+      throw std::runtime_error(std::string("ImageError: ") + e.what());
+    }
+  });
+  ASSERT_TRUE(run.finished) << file << ": the child crashed";
+  ASSERT_TRUE(run.threw) << file << ": readImage accepted it";
+  EXPECT_EQ(run.message.rfind("ImageError: " + file.string(), 0), 0u) << run.message;
+  for (const auto& m : mentions) EXPECT_NE(run.message.find(m), std::string::npos) << m << " not in: " << run.message;
+  EXPECT_LT(run.peak_rss_mib, max_mib) << file << ": the refusal cost " << run.peak_rss_mib << " MiB";
+}
+
+TEST_F(ImageFileTest, PngDeclaringHugeSizeIsRefusedBeforeAllocating) {
+  // 60000^2 px would be 57 GB as float RGBA (it ended in std::bad_alloc);
+  // 16000^2 fits the side bound but took 3.8 GB before its decode error.
+  const fs::path huge = dir_ / "huge.png", big = dir_ / "big.png", wide = dir_ / "wide.png";
+  writePngHeader(huge, 60000, 60000);
+  writePngHeader(big, 16000, 16000);
+  writePngHeader(wide, 5000, 4000);  // each side fine, 20 Mpx in all
+  expectRefusedWithin(huge, {"60000x60000", "16384"});
+  expectRefusedWithin(big, {"16000x16000", std::to_string(kMaxImagePixels)});
+  expectRefusedWithin(wide, {"5000x4000", "make it smaller"});
+}
+
+TEST_F(ImageFileTest, ImagesAtTheBoundStillRead) {
+  // 4096 x 1 and 1 x 4096 (the scene size bound) and a header at exactly
+  // kMaxImagePixels: the last gets past the size check to its decode error.
+  for (const auto& [w, h] : {std::pair{4096, 1}, std::pair{1, 4096}}) {
+    const fs::path file = dir_ / ("line" + std::to_string(w) + ".png");
+    writeImage(file, Image(w, h, {0.2f, 0.4f, 0.6f, 1}));
+    const Image got = readImage(file);
+    EXPECT_EQ(got.width, w);
+    EXPECT_EQ(got.height, h);
+    EXPECT_EQ(got.color(w - 1, h - 1), Color4(51, 102, 153, 255) / 255.0f);
+  }
+  const fs::path at_bound = dir_ / "at_bound.png";
+  writePngHeader(at_bound, 4096, 4096);
+  const auto run = testing::runInChild([&] { readImage(at_bound); });
+  ASSERT_TRUE(run.finished && run.threw);
+  EXPECT_EQ(run.message.find("make it smaller"), std::string::npos) << run.message;
+}
+
+TEST_F(ImageFileTest, TooManyChannelsAreRefused) {
+  const fs::path file = dir_ / "channels.tif";
+  OIIO::ImageSpec spec(2, 2, kMaxImageChannels + 4, OIIO::TypeDesc::UINT8);
+  std::vector<unsigned char> zeros(std::size_t(2 * 2 * spec.nchannels));
+  auto out = OIIO::ImageOutput::create(file.string());
+  ASSERT_TRUE(out && out->open(file.string(), spec) && out->write_image(OIIO::TypeDesc::UINT8, zeros.data()) &&
+              out->close());
+  expectRefusedWithin(file, {std::to_string(kMaxImageChannels + 4) + " channels", "at most 16"});
+}
+
+TEST_F(ImageFileTest, DevicesAndFifosAreRefusedWithoutBlocking) {
+  const fs::path fifo = dir_ / "fifo.png";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  expectRefusedWithin(fifo, {"not a regular file"});
+  expectImageError("/dev/zero", [] { readImage("/dev/zero"); }, "readImage of /dev/zero");
 }
 
 // ---- Image and toUnorm8 ----------------------------------------------------------

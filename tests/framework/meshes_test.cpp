@@ -2,6 +2,7 @@
 #include "shadelab/meshes.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <array>
 #include <chrono>
@@ -12,6 +13,7 @@
 #include <numbers>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace shadelab::meshes {
@@ -470,8 +472,9 @@ TEST_F(ObjLoader, IndexOutOfRangeThrows) {
 }
 
 TEST_F(ObjLoader, GarbageFaceThrowsWithLine) {
-  expectError(write("garbage.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf one two three\n"), "line 4");
-  expectError(write("zero.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n\nf 0 1 2\n"), "line 5");
+  expectError(write("garbage.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf one two three\n"),
+              "garbage.obj:4: error: \"one\" is not a vertex reference");
+  expectError(write("zero.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n\nf 0 1 2\n"), "zero.obj:5: error: \"0\": OBJ counts vertices from 1");
 }
 
 TEST_F(ObjLoader, EmptyMeshThrows) {
@@ -482,6 +485,120 @@ TEST_F(ObjLoader, EmptyMeshThrows) {
 TEST_F(ObjLoader, MissingFileThrows) {
   const auto file = dir_ / "does_not_exist.obj";
   expectError(file, "does_not_exist.obj");
+}
+
+// ---- what tinyobjloader would have read as zeros or skipped -------------------------
+
+constexpr const char* kTriangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+
+TEST_F(ObjLoader, MalformedNumbersAreErrorsWithTheirLine) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"v a b c", ":4: error: \"a\" is not a number, in \"v a b c\""},
+      {"v 1 2", ":4: error: \"v\" needs x y z (optionally w, or a colour r g b); it has 2 numbers"},
+      {"v 1 2 3 4 5", "it has 5 numbers"},
+      {"v 1 2 3 1 1 1 1", "it has 7 numbers"},
+      {"vt x y", ":4: error: \"x\" is not a number"},
+      {"vt", ":4: error: \"vt\" needs u [v [w]]; it has 0 numbers"},
+      {"vn", ":4: error: \"vn\" needs x y z; it has 0 numbers"},
+      {"vn 0 0", "it has 2 numbers"},
+      {"v nan 0 0", ":4: error: \"nan\" is not a finite number"},
+      {"v 0 inf 0", "\"inf\" is not a finite number"},
+      {"vn 0 0 -Infinity", "\"-Infinity\" is not a finite number"},
+      {"v 0 0 1e39", "\"1e39\" does not fit in a float"},
+      {"v 0 0 1e999", "\"1e999\" does not fit in a float"},
+      {"v 0x10 0 0", "\"0x10\" is not a number"},
+      {"v 1,5 0 0", "\"1,5\" is not a number"},
+      {"v 0 0 0\x01", "\"0\x01\" is not a number, in \"v 0 0 0\\x01\""},
+  };
+  for (const auto& [line, expected] : cases) {
+    const auto file = write("bad.obj", std::string(kTriangle) + line + "\nf 1 2 3\n");
+    expectError(file, expected);
+  }
+}
+
+TEST_F(ObjLoader, FacesNeedThreeWellFormedReferences) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"f", ":4: error: a face (\"f\") needs at least 3 vertices; it has 0"},
+      {"f 1 2", "it has 2"},
+      {"f 1/x 2 3", "\"1/x\" is not a vertex reference"},
+      {"f 1/2/3/4 2 3", "\"1/2/3/4\" is not a vertex reference"},
+      {"f 1/ 2 3", "\"1/\" is not a vertex reference"},
+      {"f 1 2 3.5", "\"3.5\" is not a vertex reference"},
+      {"f 1 2 99999999999", "\"99999999999\": the index is too large"},
+      {"l 1", "a line (\"l\") needs at least 2 vertices"},
+      {"p", "a point list (\"p\") needs at least 1 vertex"},
+  };
+  for (const auto& [line, expected] : cases) expectError(write("bad.obj", std::string(kTriangle) + line + "\n"), expected);
+}
+
+TEST_F(ObjLoader, ValidSpellingsStillLoadAsBefore) {
+  // CRLF and lone CR line ends, tabs, '+' signs, exponents, comments after the
+  // numbers, w and colours, every reference form, negative indices, a missing
+  // material file (tinyobjloader only warns): all as tinyobjloader reads them.
+  const auto file = write("ok.obj",
+                          "# header\r\nmtllib missing.mtl\r\nv\t+0 0 0\r\nv 1e0 0 0 1\rv 0 1.0 0 # top\n"
+                          "vt 0 0\nvt 1\nvt 0 1 0\nvn 0 0 +1\n"
+                          "f 1/1/1 2/2/1 3/3/1\nf -3//1 -2//1 -1//1\nf 1/1 2/2 3/3\nl 1 2\np 1\n");
+  const Mesh m = loadObj(file);
+  EXPECT_EQ(m.indices.size(), 9u);
+  EXPECT_EQ(m.positions.at(1), Vec3(1, 0, 0));
+  EXPECT_EQ(m.positions.at(2), Vec3(0, 1, 0));
+  // The line numbers count \r\n, \r and \n alike, as tinyobjloader's do.
+  expectError(write("crlf.obj", "v 0 0 0\r\nv 1 0 0\rv 0 1 0\nv bad 0 0\n"), "crlf.obj:4: error:");
+}
+
+TEST_F(ObjLoader, FilesMustBeSmallPlainFilesInsideTheFolder) {
+  // A FIFO (would block), a link to /dev/zero (endless), a link out of the
+  // folder, a file over 16 MiB (sparse, so the test writes nothing).
+  const auto fifo = dir_ / "fifo.obj";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  expectError(fifo, "fifo.obj: not a regular file");
+  std::filesystem::create_symlink("/dev/zero", dir_ / "zero.obj");
+  expectError(dir_ / "zero.obj", "lies outside");
+  const auto big = dir_ / "big.obj";
+  std::ofstream(big).close();
+  std::filesystem::resize_file(big, (16u << 20) + 1);
+  expectError(big, "big.obj: the file is larger than 16 MiB");
+  // The scene's folder is the bound, not the OBJ's own folder.
+  const auto sub = dir_ / "models";
+  std::filesystem::create_directories(sub);
+  std::ofstream(sub / "tri.obj") << kTriangle << "f 1 2 3\n";
+  EXPECT_EQ(loadObj(sub / "tri.obj", dir_).positions.size(), 3u);
+  write("tri.obj", std::string(kTriangle) + "f 1 2 3\n");
+  try {
+    loadObj(dir_ / "tri.obj", sub);
+    ADD_FAILURE() << "an OBJ outside the allowed folder loaded";
+  } catch (const MeshError& e) {
+    EXPECT_NE(std::string(e.what()).find("lies outside " + sub.string()), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(ObjLoader, MaterialFilesMustBeSmallPlainFilesInsideTheFolder) {
+  const auto outside = dir_.parent_path() / (dir_.filename().string() + "_outside.mtl");
+  std::ofstream(outside) << "newmtl x\nKd 1 0 0\n";
+  std::filesystem::create_symlink(outside, dir_ / "link.mtl");
+  ASSERT_EQ(mkfifo((dir_ / "fifo.mtl").c_str(), 0600), 0);
+  std::ofstream(dir_ / "big.mtl").close();
+  std::filesystem::resize_file(dir_ / "big.mtl", (1u << 20) + 1);
+  const std::pair<std::string, std::string> cases[] = {
+      {"mtllib /dev/zero", "m.obj:1: error: mtllib \"/dev/zero\": a material file must be a relative path"},
+      {"mtllib ../../etc/passwd", "mtllib \"../../etc/passwd\": a material file must be a relative path"},
+      {"mtllib link.mtl", "m.obj:1: error: mtllib \"link.mtl\": the file lies outside"},
+      {"mtllib fifo.mtl", "mtllib \"fifo.mtl\": not a regular file"},
+      {"mtllib big.mtl", "mtllib \"big.mtl\": the file is larger than 1 MiB"},
+      {"mtllib missing.mtl ../x.mtl", "mtllib \"../x.mtl\": a material file must be a relative path"},
+  };
+  for (const auto& [line, expected] : cases) {
+    const auto file = write("m.obj", line + "\n" + kTriangle + "f 1 2 3\n");
+    expectError(file, expected);
+  }
+  std::filesystem::remove(outside);
+  // A plain material file inside: read, and the mesh is the same as without it.
+  std::ofstream(dir_ / "good.mtl") << "newmtl red\nKd 1 0 0\n";
+  const Mesh with = loadObj(write("with.obj", std::string("mtllib good.mtl\nusemtl red\n") + kTriangle + "f 1 2 3\n"));
+  const Mesh without = loadObj(write("without.obj", std::string(kTriangle) + "f 1 2 3\n"));
+  EXPECT_EQ(with.positions, without.positions);
+  EXPECT_EQ(with.indices, without.indices);
 }
 
 }  // namespace

@@ -14,7 +14,10 @@
 #include <random>
 #include <string>
 
+#include "../support/child_run.h"
 #include "shadelab/meshes.h"
+
+#include <sys/stat.h>
 
 namespace glm {
 // Readable failure messages for GLM values.
@@ -735,6 +738,101 @@ TEST_F(SceneLoader, CorruptTextureFileNamesTheFile) {
   std::ofstream(scenes_ / "bad.png") << "this is not a PNG";
   expectError("{\"objects\": [{\"mesh\": {\"kind\": \"quad\"},\n  \"texture\": {\"image\": {\"file\": \"bad.png\"}}}]}", 2, 33,
               {"cannot read the texture image", "bad.png"});
+}
+
+// ---- bounded input ----------------------------------------------------------------
+
+TEST_F(SceneLoader, DeepNestingIsRefusedAtTheFirstLevelTooDeep) {
+  // 100,000 levels (200 KB): it grew to 16 GiB and ended in std::bad_alloc.
+  const std::string deep = "{\"objects\": " + std::string(100000, '[') + std::string(100000, ']') + "}";
+  const fs::path path = write(deep);
+  const auto run = testing::runInChild([&] { loadScene(path); });
+  ASSERT_TRUE(run.finished && run.threw);
+  // The root object is level 1, so the 64th '[' opens level 65, at column 13 + 63.
+  EXPECT_EQ(run.message.rfind(path.string() + ":1:76: error: invalid JSON: nesting deeper than 64 levels", 0), 0u)
+      << run.message;
+  EXPECT_LT(run.peak_rss_mib, 200) << "refusing it cost " << run.peak_rss_mib << " MiB";
+}
+
+TEST_F(SceneLoader, NestingUpToTheLimitAndBracketsInStringsPass) {
+  // 64 levels: past the nesting check, to the loader's own complaint.
+  const Failure at_limit = failure("{\"x\": " + std::string(63, '[') + std::string(63, ']') + "}");
+  EXPECT_EQ(at_limit.message.find("nesting"), std::string::npos) << at_limit.message;
+  EXPECT_NE(at_limit.message.find("unknown key \"x\""), std::string::npos) << at_limit.message;
+  // Brackets inside strings (with an escaped quote before them) are text.
+  const Scene s = load("{\"title\": \"\\\"" + std::string(1000, '[') + std::string(1000, '{') + "\"}");
+  EXPECT_EQ(s.title.size(), 2001u);
+  // A deep value after a string holding a quote: still found, on line 2.
+  expectError("{\"title\": \"a \\\" [\",\n \"objects\": " + std::string(70, '[') + "}", 2, 76, {"deeper than 64"});
+}
+
+TEST_F(SceneLoader, OversizedSceneFileIsRefusedBeforeParsing) {
+  const fs::path path = write("{\"title\": \"" + std::string(5u << 20, 'a') + "\"}");
+  try {
+    loadScene(path);
+    FAIL() << "a 5 MiB scene loaded";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.line(), 0);
+    EXPECT_EQ(std::string(e.what()).rfind(path.string() + ": error: the file is larger than 4 MiB", 0), 0u) << e.what();
+  }
+  // 4 MiB exactly is read (and then parsed).
+  const std::string padding(4u << 20, ' ');
+  const Scene s = load("{}" + padding.substr(2));
+  EXPECT_EQ(s.objects.size(), 0u);
+}
+
+TEST_F(SceneLoader, DevicesAndFifosAreNoSceneFiles) {
+  const fs::path fifo = scenes_ / "fifo.json";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  for (const fs::path& path : {fifo, fs::path("/dev/zero")}) {
+    const auto run = testing::runInChild([&] { loadScene(path); });  // a hang would block the test
+    ASSERT_TRUE(run.finished && run.threw) << path;
+    EXPECT_EQ(run.message.rfind(path.string() + ": error: not a regular file", 0), 0u) << run.message;
+  }
+}
+
+TEST_F(SceneLoader, GradingDefaultsHaveTheSameBounds) {
+  // <root>/exercises/01_color/{grading.json, scenes/x.json}
+  const fs::path exercise = root_ / "exercises" / "01_color";
+  fs::create_directories(exercise / "scenes");
+  std::ofstream(exercise / "grading.json") << "{\"tolerance\": " << std::string(65, '[') << std::string(65, ']') << "}";
+  std::ofstream(exercise / "scenes" / "x.json") << "{}";
+  try {
+    loadScene(exercise / "scenes" / "x.json");
+    FAIL() << "a grading.json nested 66 deep was accepted";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.file(), exercise / "grading.json");
+    EXPECT_EQ(e.line(), 1);
+    EXPECT_EQ(e.column(), 78);
+    EXPECT_NE(std::string(e.what()).find("nesting deeper than 64"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(SceneLoader, ObjMeshesComeFromTheScenesFolderOnly) {
+  const fs::path outside = root_ / "outside";
+  fs::create_directories(outside);
+  std::ofstream(outside / "tri.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  const auto obj = [](const std::string& file) {
+    return withObject(R"("mesh": {"kind": "obj", "file": ")" + file + R"("})");
+  };
+  expectError(obj("../../outside/tri.obj"), 1, 47, {"must be inside the scene file's folder", "'..'"});
+  expectError(obj((outside / "tri.obj").string()), 1, 47, {"must be inside the scene file's folder"});
+  fs::create_symlink(outside / "tri.obj", scenes_ / "link.obj");
+  expectError(obj("link.obj"), 1, 23, {"link.obj", "lies outside", "symbolic link"});
+  fs::create_symlink("/dev/zero", scenes_ / "zero.obj");
+  expectError(obj("zero.obj"), 1, 23, {"zero.obj", "lies outside"});
+  ASSERT_EQ(mkfifo((scenes_ / "fifo.obj").c_str(), 0600), 0);
+  expectError(obj("fifo.obj"), 1, 23, {"fifo.obj", "not a regular file"});
+  // Within the folder, through a subfolder and a link that stays inside: fine.
+  write("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "models/tri.obj");
+  fs::create_symlink("models/tri.obj", scenes_ / "inside.obj");
+  EXPECT_EQ(load(obj("inside.obj")).objects.at(0).mesh.positions.size(), 3u);
+}
+
+TEST_F(SceneLoader, MalformedObjIsReportedWithItsLine) {
+  write("v 0 0 0\nv 1 0 0\nv 0 1 nan\nf 1 2 3\n", "nan.obj");
+  expectError(withObject(R"("mesh": {"kind": "obj", "file": "nan.obj"})"), 1, 23,
+              {"cannot make the mesh \"nan.obj\"", "nan.obj:3: error: \"nan\" is not a finite number"});
 }
 
 }  // namespace shadelab

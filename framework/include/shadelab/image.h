@@ -31,8 +31,17 @@ class ImageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// What readImage accepts, checked on the file's header before any pixel is
+// allocated. The largest image shadelab renders or samples is 4096x4096 (a
+// scene's size, a generated texture), 256 MiB as float RGBA; a file claiming
+// more is refused rather than trusted with gigabytes.
+inline constexpr int kMaxImageSide = 16384;
+inline constexpr long long kMaxImagePixels = 1ll << 24;  // 16.7 Mpx, e.g. 4096x4096
+inline constexpr int kMaxImageChannels = 16;
+
 // Any format OpenImageIO reads (PNG, EXR, JPEG, BMP, TGA, ...); gray and RGB
-// become RGBA (alpha 1). Throws ImageError naming the file.
+// become RGBA (alpha 1). Only regular files within the bounds above. Throws
+// ImageError naming the file.
 Image readImage(const std::filesystem::path& file);
 
 // String attributes stored in the file's metadata (PNG text chunks, EXR header).

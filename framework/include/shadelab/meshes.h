@@ -32,9 +32,12 @@ Mesh plane(int nx, int ny);
 Mesh torus(float major_radius, float minor_radius, int rings, int sides);
 
 // Loads a Wavefront OBJ file through tinyobjloader, triangulated. Missing normals
-// are computed as smooth (area-weighted) vertex normals. Throws MeshError with
-// the file (and the line when tinyobjloader gives one).
-Mesh loadObj(const std::filesystem::path& file);
+// are computed as smooth (area-weighted) vertex normals. The file and the .mtl
+// files it names must be regular files (16 MiB and 1 MiB at most) inside
+// `allowed_folder` (default: the OBJ's own folder), also after following
+// symbolic links. Throws MeshError naming the file, as "file:line: error: ..."
+// for a malformed line (a number that is not one, NaN, a face of < 3 vertices).
+Mesh loadObj(const std::filesystem::path& file, const std::filesystem::path& allowed_folder = {});
 
 class MeshError : public std::runtime_error {
  public:
