@@ -40,8 +40,6 @@ add_library(shadelab_framework STATIC
   src/meshes.cpp
   src/obj_loader.cpp
   src/obj_check.cpp
-  src/obj_check.cpp
-  src/bounded_file.cpp
   src/bounded_file.cpp
   src/json_locator.cpp
   src/scene_loader.cpp)
