@@ -30,6 +30,10 @@ std::vector<std::uint8_t> toBytes(const Image& image) {
   return bytes;
 }
 
+bool isFinite(const float* pixel) {
+  return std::isfinite(pixel[0]) && std::isfinite(pixel[1]) && std::isfinite(pixel[2]) && std::isfinite(pixel[3]);
+}
+
 int pixelDistance(const std::uint8_t* a, const std::uint8_t* b) {
   int d = 0;
   for (int ch = 0; ch < 4; ++ch) d = std::max(d, std::abs(int(a[ch]) - int(b[ch])));
@@ -129,6 +133,8 @@ void decide(const Tolerance& t, bool single_colour, bool reference_single_colour
              steps + where + " (allowed " + percent(t.max_failing_fraction) + "); max error " +
              std::to_string(c.matched_max_error) + "/255";
   if (!rmse_ok) c.reason += "; " + std::string(rmse);
+  if (c.nonfinite_pixels > 0)
+    c.reason += "; " + std::to_string(c.nonfinite_pixels) + " of them hold NaN or infinite values";
   if (single_colour && !reference_single_colour)
     c.reason += "; the image is a single colour: no credit";
   else if (c.credit > 0)
@@ -156,16 +162,22 @@ Comparison compareImages(const Image& actual, const Image& expected, const Toler
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       const std::size_t i = std::size_t(y) * w + x;
-      const int in_place = pixelDistance(&a[i * 4], &e[i * 4]);
+      // NaN and infinity have no 8-bit value (toUnorm8 makes NaN 0, +inf 255):
+      // such a pixel fails whatever the threshold, never matching a neighbour.
+      const bool finite = isFinite(actual.at(x, y)) && isFinite(expected.at(x, y));
+      const int in_place = finite ? pixelDistance(&a[i * 4], &e[i * 4]) : 255;
       int error = in_place;
-      if (in_place > tolerance.channel_threshold) {
+      if (!finite) {
+        ++c.unmatched_in_place;
+        ++c.nonfinite_pixels;
+      } else if (in_place > tolerance.channel_threshold) {
         ++c.unmatched_in_place;
         if (r > 0) error = std::max(nearestDistance(a, e, w, h, x, y, r), nearestDistance(e, a, w, h, x, y, r));
       }
       c.error_map[i] = std::uint8_t(error);
       squares += double(error) * error;
       c.matched_max_error = std::max(c.matched_max_error, error);
-      if (error > tolerance.channel_threshold) {
+      if (error > tolerance.channel_threshold || !finite) {
         ++c.failing_pixels;
         failing.push_back({x, y, error, in_place, actual.color(x, y), expected.color(x, y)});
       }

@@ -224,3 +224,34 @@ TEST(Compare, HeatmapIsBlackWhereImagesAgreeAndBrightWhereTheyDiffer) {
   EXPECT_LT(heat.color(0, 0).r + heat.color(0, 0).g, 0.05f);
   EXPECT_GT(heat.color(8, 8).r + heat.color(8, 8).g, 1.5f) << "inferno's top end is bright yellow";
 }
+
+TEST(Compare, NanOrInfinityFailsEvenAgainstItself) {
+  // toUnorm8 turns NaN into 0 and +inf into 255, so these pixels used to pass
+  // whenever both images held the same value, or the reference was black/white.
+  const float nan = std::nanf(""), inf = INFINITY;
+  Image image(32, 32, {0.5f, 0.5f, 0.5f, 1});
+  image.set(3, 4, {nan, 0.5f, 0.5f, 1});
+  image.set(20, 9, {0.5f, inf, 0.5f, 1});
+  image.set(7, 30, {0.5f, 0.5f, 0.5f, -inf});
+  const Comparison self = compareImages(image, image, Tolerance{});
+  EXPECT_EQ(self.verdict, Verdict::Fail) << self.reason;
+  EXPECT_EQ(self.failing_pixels, 3);
+  EXPECT_EQ(self.nonfinite_pixels, 3);
+  EXPECT_NE(self.reason.find("3 of them hold NaN or infinite values"), std::string::npos) << self.reason;
+  ASSERT_EQ(self.worst.size(), 3u);
+  EXPECT_EQ(self.worst[0].error, 255);
+
+  // NaN in the image only, against a reference whose pixel is black (NaN -> 0):
+  Image black(32, 32, {0, 0, 0, 1}), with_nan = black;
+  with_nan.set(0, 0, {nan, nan, nan, nan});
+  Tolerance lenient;
+  lenient.channel_threshold = 255;  // accepts any 8-bit difference, never a NaN
+  const Comparison one = compareImages(with_nan, black, lenient);
+  EXPECT_EQ(one.failing_pixels, 1);
+  EXPECT_EQ(one.worst.at(0).x, 0);
+  // ... and in the reference only (+inf -> 255 against white).
+  Image white(32, 32, {1, 1, 1, 1}), inf_ref = white;
+  inf_ref.set(31, 31, {inf, 1, 1, 1});
+  EXPECT_EQ(compareImages(white, inf_ref, Tolerance{}).failing_pixels, 1);
+  EXPECT_EQ(compareImages(white, white, Tolerance{}).failing_pixels, 0);
+}

@@ -45,6 +45,7 @@ struct Comparison {
   long failing_pixels = 0;  // matched error above the threshold
   double failing_fraction = 0;
   long unmatched_in_place = 0;      // above the threshold at their own position (before the neighbourhood)
+  long nonfinite_pixels = 0;        // NaN or infinite in either image: always failing
   double constant_image_fraction = 0;  // failing share of the best single-colour image (the baseline)
   double zero_credit_at = 0;           // the failing share that earns no credit, after the baseline
   std::vector<PixelDifference> worst;  // largest matched errors first, at most 10
