@@ -26,6 +26,10 @@ shadelab_require_package(CLI11_FOUND "CLI11" "libcli11-dev")
 find_package(tinyobjloader CONFIG QUIET)
 shadelab_require_package(tinyobjloader_FOUND "tinyobjloader" "libtinyobjloader-dev")
 
+# Submissions as .zip, .tar, .tar.gz: read entry by entry (grader/src/unpack.cpp).
+find_package(LibArchive QUIET)
+shadelab_require_package(LibArchive_FOUND "libarchive" "libarchive-dev")
+
 find_package(OpenImageIO CONFIG QUIET)
 shadelab_require_package(OpenImageIO_FOUND "OpenImageIO" "libopenimageio-dev")
 # Debian 12's OpenImageIO config lists /usr/include/opencv4 (an optional

@@ -14,6 +14,9 @@ add_library(shadelab_grader STATIC
   src/unit_tests.cpp
   src/process.cpp
   src/submission.cpp
+  src/unpack.cpp
+  src/printable.cpp
+  src/gradebook.cpp
   src/submission_build.cpp
   src/batch.cpp
   src/kit.cpp
@@ -23,6 +26,7 @@ add_library(shadelab_grader STATIC
 add_library(shadelab::grader ALIAS shadelab_grader)
 target_include_directories(shadelab_grader PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
 target_link_libraries(shadelab_grader PUBLIC shadelab::framework PRIVATE shadelab::warnings)
+target_link_libraries(shadelab_grader PRIVATE LibArchive::LibArchive)  # submissions as .zip/.tar(.gz)
 
 # Batch grading compiles submissions the way CMake compiles the exercises
 # module: the same compiler, the sources listed in exercises/CMakeLists.txt and

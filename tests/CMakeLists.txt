@@ -116,6 +116,13 @@ shadelab_add_test(grader_tests
   grader/compare_test.cpp
   LABELS grader
   LIBS shadelab::grader)
+# Submissions: archives and folders unpacked within bounds, ids, the gradebook's CSV.
+shadelab_add_test(submission_tests
+  grader/archive_test.cpp
+  grader/gradebook_test.cpp
+  LABELS grader
+  LIBS shadelab::grader LibArchive::LibArchive)
+target_include_directories(submission_tests PRIVATE "${PROJECT_SOURCE_DIR}/grader/src")
 add_subdirectory(viewer)
 
 # The report folder, its HTML page opened in headless Chromium.

@@ -3,7 +3,9 @@
 #include "shadelab/atomic_file.h"
 #include "shadelab/grader/grade.h"
 #include "shadelab/grader/report.h"
+#include "gradebook.h"
 #include "markup.h"
+#include "printable.h"
 #include "submission.h"
 #include "submission_build.h"
 
@@ -86,44 +88,52 @@ std::optional<Record> readRecord(const fs::path& file) {
   }
 }
 
-std::string csvField(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string quoted = "\"";
-  for (const char c : s) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return quoted + "\"";
-}
-
 std::string number(double v) {
   char text[32];
   std::snprintf(text, sizeof text, "%.2f", v);
   return text;
 }
 
-// One row per student, a column per exercise, from every record in `out`.
+// The entries of SUBMISSIONS this run did not grade (refused names, other
+// files, failed gradings), with why: kept in OUT/not_graded.json so that a
+// merge of shards lists them too. Ids are stored as printable() shows them.
+using NotGraded = std::map<std::string, std::string>;  // printable id -> status
+
+fs::path notGradedFile(const fs::path& out) { return out / "not_graded.json"; }
+
+NotGraded readNotGraded(const fs::path& out) {
+  NotGraded list;
+  std::ifstream in(notGradedFile(out));
+  if (!in) return list;
+  try {
+    for (const auto& [id, status] : nlohmann::json::parse(in).items())
+      if (status.is_string()) list[id] = status.get<std::string>();
+  } catch (const nlohmann::json::exception&) {
+  }
+  return list;
+}
+
+void writeNotGraded(const fs::path& out, const NotGraded& list) {
+  writeFileAtomically(notGradedFile(out), nlohmann::json(list).dump(2) + "\n");
+}
+
+// One row per student from every record in `out`, and one per entry of
+// not_graded.json (which wins over an older record of the same id).
 void writeGradebook(const fs::path& out) {
-  std::vector<Record> records;
-  std::set<std::string> exercises;
+  const NotGraded not_graded = readNotGraded(out);
+  std::vector<detail::GradebookRow> rows;
   std::error_code error;
   for (const auto& dir : fs::directory_iterator(out / "students", error))
-    if (auto r = readRecord(dir.path() / "record.json")) {
-      for (const auto& [name, pm] : r->exercises) exercises.insert(name);
-      records.push_back(std::move(*r));
-    }
-  std::sort(records.begin(), records.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
-  std::ostringstream csv;
-  csv << "student,status";
-  for (const auto& e : exercises) csv << "," << e << "," << e << "_max";
-  csv << ",total,max_total,submission_hash\n";
-  for (const auto& r : records) {
-    csv << csvField(r.id) << "," << csvField(r.status);
-    for (const auto& e : exercises) {
-      const auto it = r.exercises.find(e);
-      csv << "," << (it == r.exercises.end() ? "0" : number(it->second.first)) << ","
-          << (it == r.exercises.end() ? "0" : number(it->second.second));
-    }
-    csv << "," << number(r.points) << "," << number(r.max_points) << "," << r.hash << "\n";
+    if (auto r = readRecord(dir.path() / "record.json"); r && !not_graded.contains(detail::printable(r->id)))
+      rows.push_back({detail::printable(r->id), r->status, true, r->exercises, r->points, r->max_points, r->hash});
+  for (const auto& [id, status] : not_graded) {
+    detail::GradebookRow row;
+    row.student = id;  // printable() already
+    row.status = status;
+    row.graded = false;
+    rows.push_back(std::move(row));
   }
-  writeFileAtomically(out / "gradebook.csv", csv.str());
+  writeFileAtomically(out / "gradebook.csv", detail::gradebookCsv(std::move(rows)));
 }
 
 Record recordOf(const std::string& id, const std::string& hash, const std::string& status, const GradeRun& run) {
@@ -192,7 +202,7 @@ std::vector<std::string> sandboxPrefix(const BatchOptions& o, const fs::path& ca
 }
 
 void writeCompileReport(const fs::path& dir, const std::string& id, const std::string& log) {
-  std::string html = "<!doctype html><html lang=\"en\"><meta charset=\"utf-8\"><title>" + id +
+  std::string html = "<!doctype html><html lang=\"en\"><meta charset=\"utf-8\"><title>" + detail::escapeMarkup(id) +
                      ": did not compile</title><body style=\"font:15px system-ui;max-width:1000px;margin:auto\">"
                      "<h1>Your submission did not compile</h1><p>Every scene scores 0 until it does. The compiler "
                      "said:</p><pre style=\"background:#f3f4f6;padding:12px;overflow:auto\">";
@@ -238,9 +248,20 @@ int runBatch(const BatchOptions& o, std::ostream& out) {
   fs::create_directories(tmp);
   setenv("TMPDIR", tmp.c_str(), 1);
 
+  // Refused entries are listed (gradebook, not_graded.json), never graded;
+  // their names reach the output only escaped and quoted.
   std::vector<detail::Submission> mine;
-  for (const auto& s : submissions)
-    if (detail::shardOf(s.id, o.shard.count) == o.shard.index - 1) mine.push_back(s);
+  NotGraded not_graded;
+  for (const auto& s : submissions) {
+    if (detail::shardOf(s.id, o.shard.count) != o.shard.index - 1) continue;
+    if (s.refused.empty()) {
+      mine.push_back(s);
+    } else {
+      not_graded[detail::printable(s.id)] = s.refused;
+      out << "batch: \"" << detail::printable(s.source.filename().string()) << "\" " << s.refused << "\n";
+    }
+  }
+  writeNotGraded(o.out, not_graded);
   out << "batch: " << mine.size() << " of " << submissions.size() << " submissions in shard " << o.shard.index << "/"
       << o.shard.count << ", isolation " << isolationFor(o.workers) << "\n";
 
@@ -252,19 +273,37 @@ int runBatch(const BatchOptions& o, std::ostream& out) {
 
   Progress progress(out, mine.size());
   std::size_t graded = 0, skipped = 0;
+  // Not graded in this run, and why: listed in the gradebook until a run grades it.
+  const auto notGraded = [&](const detail::Submission& s, const std::string& why) {
+    not_graded[detail::printable(s.id)] = "not graded: " + why;
+    writeNotGraded(o.out, not_graded);
+    writeGradebook(o.out);
+    progress.done(detail::printable(s.id), "not graded: " + why);
+  };
   for (const auto& s : mine) {
     const fs::path work = fs::absolute(o.out / ".work" / s.id);
     const fs::path student = o.out / "students" / s.id;
     std::string status = "graded", log, hash = "-";
     fs::path module;
     double build_seconds = 0;
+    // An archive or folder refused while unpacking (a link, '..', a bomb) is
+    // not graded; the student's compile.log says why and how to fix it.
+    fs::path exercises;
     try {
-      const fs::path exercises = detail::unpackSubmission(s, work / "src");
+      exercises = detail::unpackSubmission(s, work / "src");
+    } catch (const std::exception& e) {
+      fs::create_directories(student);
+      writeFileAtomically(student / "compile.log", std::string("the submission cannot be read: ") + e.what() + "\n");
+      fs::remove_all(work);
+      notGraded(s, e.what());
+      continue;
+    }
+    try {
       hash = detail::contentHash(exercises, config.sources);
       if (const auto old = readRecord(recordFile(o.out, s.id)); old && old->hash == hash && old->version == graderVersion()) {
         ++skipped;
         fs::remove_all(work);
-        progress.done(s.id, "unchanged since it was graded: skipped");
+        progress.done(detail::printable(s.id), "unchanged since it was graded: skipped");
         continue;
       }
       detail::BuildConfig mine_config = config;
@@ -292,7 +331,7 @@ int runBatch(const BatchOptions& o, std::ostream& out) {
       try {
         gradeOne(o, s.id, hash, status, log, module, student, build_seconds);
       } catch (const std::exception& e) {
-        std::fprintf(stderr, "%s: grading failed: %s\n", s.id.c_str(), e.what());
+        std::fprintf(stderr, "%s: grading failed: %s\n", detail::printable(s.id).c_str(), e.what());
         code = 1;
       }
       std::fflush(nullptr);
@@ -302,15 +341,16 @@ int runBatch(const BatchOptions& o, std::ostream& out) {
     const bool finished = pid > 0 && waitpid(pid, &child, 0) == pid && WIFEXITED(child) && WEXITSTATUS(child) == 0;
     const auto written = finished ? readRecord(recordFile(o.out, s.id)) : std::nullopt;
     if (!written) {
-      progress.done(s.id, "grading failed (see above); it is graded again on the next run");
       fs::remove_all(work);
+      notGraded(s, "grading failed (see the batch's output); it is graded again on the next run");
       continue;
     }
     const Record& record = *written;
     writeGradebook(o.out);
     fs::remove_all(work);
     ++graded;
-    progress.done(s.id, record.status + ", " + number(record.points) + "/" + number(record.max_points) + " points");
+    progress.done(detail::printable(s.id),
+                  record.status + ", " + number(record.points) + "/" + number(record.max_points) + " points");
   }
   std::error_code error;
   fs::remove_all(o.out / ".work", error);
@@ -338,6 +378,9 @@ int mergeBatches(const std::vector<fs::path>& shards, const fs::path& out, std::
       ++students;
     }
   }
+  NotGraded not_graded;
+  for (const auto& shard : shards) not_graded.merge(readNotGraded(shard));
+  writeNotGraded(out, not_graded);
   writeGradebook(out);
   log << "merged " << students << " students from " << shards.size() << " shards into "
       << (out / "gradebook.csv").string() << "\n";

@@ -1,6 +1,7 @@
 #include "submission.h"
 
-#include "process.h"
+#include "unpack.h"
+#include "printable.h"
 
 #include <algorithm>
 #include <array>
@@ -26,36 +27,15 @@ bool endsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-// "alice.tar.gz" -> "alice"; "" when the name is no submission.
+// "alice.tar.gz" -> "alice"; "" when the entry is a file of another kind
+// (README.txt, alice.rar): listed as not graded, under its whole name.
 std::string idOf(const fs::directory_entry& entry) {
   const std::string name = entry.path().filename().string();
-  if (name.empty() || name[0] == '.') return "";
-  if (entry.is_directory()) return name;
+  std::error_code error;
+  if (entry.is_directory(error)) return name;
   for (const char* ext : {".tar.gz", ".tgz", ".zip", ".tar"})
     if (endsWith(name, ext)) return name.substr(0, name.size() - std::string(ext).size());
   return "";
-}
-
-// An archive entry that could write outside the folder it is unpacked into
-// (absolute, "..", a link) is refused before anything is unpacked.
-void checkArchive(const fs::path& archive) {
-  const CommandResult list = runCommand({"cmake", "-E", "tar", "tvf", archive.string()}, {{}, 60});
-  const std::string& listing = list.output;
-  if (list.exit_code != 0) throw std::runtime_error("cannot read the archive: " + listing.substr(0, 300));
-  std::size_t start = 0;
-  while (start < listing.size()) {
-    const std::size_t end = std::min(listing.find('\n', start), listing.size());
-    const std::string line = listing.substr(start, end - start);
-    start = end + 1;
-    if (line.empty()) continue;
-    if (line[0] == 'l' || line[0] == 'h' || line.find(" -> ") != std::string::npos ||
-        line.find(" link to ") != std::string::npos)
-      throw std::runtime_error("the archive holds a link (" + line + "); submit plain files");
-    const std::size_t name_at = line.rfind(' ');
-    const std::string name = line.substr(name_at + 1);
-    if (!name.empty() && (name[0] == '/' || name.find("..") != std::string::npos))
-      throw std::runtime_error("the archive entry " + name + " would unpack outside its folder");
-  }
 }
 
 fs::path findExercises(const fs::path& top) {
@@ -84,34 +64,56 @@ fs::path findExercises(const fs::path& top) {
 
 }  // namespace
 
+std::string refusedIdReason(std::string_view id) {
+  if (id.empty()) return "the name is empty";
+  // A leading '.' hides the folder (and "." or ".." would be no folder of
+  // its own); a leading '-' reads as an option to the tools given the path.
+  if (id[0] == '.') return "the name starts with '.'";
+  if (id[0] == '-') return "the name starts with '-'";
+  // A control character could end or rewrite a progress line or a CSV row;
+  // bytes that are not UTF-8 cannot be written in JSON records.
+  if (const std::string why = unprintableReason(id); !why.empty()) return "the name holds " + why;
+  return "";
+}
+
 std::vector<Submission> discoverSubmissions(const fs::path& folder) {
   if (!fs::is_directory(folder)) throw std::runtime_error(folder.string() + ": not a folder of submissions");
-  std::map<std::string, fs::path> found;
+  std::map<std::string, Submission> found;
+  std::vector<Submission> others;
   for (const auto& entry : fs::directory_iterator(folder)) {
-    const std::string id = idOf(entry);
-    if (id.empty()) continue;
-    if (!found.emplace(id, entry.path()).second)
-      throw std::runtime_error("two submissions for " + id + ": " + found[id].string() + " and " +
+    const std::string name = entry.path().filename().string();
+    std::string id = idOf(entry);
+    std::string refused;
+    if (id.empty()) {
+      id = name;
+      refused = "not graded: not a folder or a .zip, .tar, .tar.gz or .tgz file";
+    }
+    if (const std::string why = refusedIdReason(id); !why.empty())
+      refused = "refused: " + why + "; rename the " + (entry.is_directory() ? "folder" : "file") +
+                " (letters, digits, '_' and '-' are safe)";
+    if (!refused.empty()) {
+      others.push_back({id, entry.path(), refused});
+      continue;
+    }
+    if (const auto [it, inserted] = found.try_emplace(id, Submission{id, entry.path(), ""}); !inserted)
+      throw std::runtime_error("two submissions for " + printable(id) + ": " + it->second.source.string() + " and " +
                                entry.path().string() + "; keep one");
   }
   std::vector<Submission> out;
-  for (const auto& [id, path] : found) out.push_back({id, path});
+  for (auto& [id, submission] : found) out.push_back(std::move(submission));
+  out.insert(out.end(), others.begin(), others.end());
+  std::sort(out.begin(), out.end(), [](const Submission& a, const Submission& b) {
+    return a.id != b.id ? a.id < b.id : a.source < b.source;
+  });
   return out;
 }
 
 fs::path unpackSubmission(const Submission& submission, const fs::path& into) {
   fs::remove_all(into);
-  fs::create_directories(into);
-  if (fs::is_directory(submission.source)) {
-    // Plain files only: a link could point at anything on the grader's machine.
-    fs::copy(submission.source, into, fs::copy_options::recursive | fs::copy_options::skip_symlinks);
-  } else {
-    checkArchive(submission.source);
-    // A bounded unpack: an archive bomb stops at the file-size limit.
-    const CommandResult unpack = runCommand({"cmake", "-E", "tar", "xf", fs::absolute(submission.source).string()},
-                                            {into, 120, 60, 0, 256ull << 20});
-    if (unpack.exit_code != 0) throw std::runtime_error("cannot unpack the archive: " + unpack.output.substr(0, 300));
-  }
+  if (fs::is_directory(submission.source))
+    copySubmissionFolder(submission.source, into);
+  else
+    unpackArchive(submission.source, into);
   return findExercises(into);
 }
 
