@@ -183,7 +183,12 @@ GradeRun grade(const GradeOptions& options) {
   }
   breakDownTerms(run.scenes, scenes, options);
   if (!options.unit_tests_dir.empty()) {
-    run.unit_groups = runUnitTests({options.unit_tests_dir, options.workers.module, options.root});
+    // Student code runs only in the sandboxed server; trusted code in process.
+    const std::string isolation = isolationFor(options.workers);
+    const UnitIsolation unit_isolation = isolation == "bwrap"         ? UnitIsolation::Bwrap
+                                         : options.workers.trusted ? UnitIsolation::InProcess
+                                                                   : UnitIsolation::Rlimits;
+    run.unit_groups = runUnitTests({options.unit_tests_dir, options.workers.module, options.root, unit_isolation});
     for (const auto& g : run.unit_groups) run.points += g.points, run.max_points += g.max_points;
   }
   for (auto& g : run.scenes)

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -16,9 +17,12 @@ CommandResult runCommand(const std::vector<std::string>& args, const CommandLimi
   CommandResult result;
   int pipe_fds[2];
   if (pipe2(pipe_fds, O_CLOEXEC) != 0) return result;
+  const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid == 0) {
     setpgid(0, 0);
+    prctl(PR_SET_PDEATHSIG, SIGKILL);  // a killed grader leaves nothing running
+    if (getppid() != parent) _exit(126);
     dup2(pipe_fds[1], 1), dup2(pipe_fds[1], 2);
     const int null = open("/dev/null", O_RDONLY);
     dup2(null, 0);

@@ -8,6 +8,8 @@
 // has the model: what is hidden, what each limit is, what happens without bwrap.
 #include "sandbox.h"
 
+#include "isolation/jail.h"
+
 #include <fcntl.h>
 #include <linux/capability.h>
 #include <linux/nsfs.h>
@@ -44,19 +46,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 constexpr const char* kMesaSeedInSandbox = "/run/shadelab-mesa-seed";
-const std::array<const char*, 6> kHiddenSystemFolders = {"/home", "/root", "/srv", "/mnt", "/media", "/run"};
-
-fs::path findBwrap() {
-  const char* path = std::getenv("PATH");
-  std::stringstream dirs(path != nullptr ? path : "/usr/bin:/bin");
-  std::string dir;
-  while (std::getline(dirs, dir, ':')) {
-    if (dir.empty()) continue;
-    const fs::path candidate = fs::path(dir) / "bwrap";
-    if (access(candidate.c_str(), X_OK) == 0) return candidate;
-  }
-  return {};
-}
 
 bool under(const fs::path& path, const fs::path& folder) {
   auto p = path.begin();
@@ -65,69 +54,37 @@ bool under(const fs::path& path, const fs::path& folder) {
   return true;
 }
 
-// The bwrap command line: the host's files read-only; fresh /dev, /proc, /tmp
-// and /dev/shm; no network; its own pid, ipc and uts namespaces; none of the
-// places where other people's files, sockets or secrets live (home folders,
-// /run with D-Bus's and Docker's sockets); the repository hidden (solutions/,
-// every refs/, .git, a build inside it with the solutions module), as are the
-// modules beside the grader; the module under test bound back read-only.
+// The bwrap command line: only the system (jail.h's systemView: /usr and
+// its links, the loader's cache, fresh /dev, /proc, /tmp, /var/tmp and
+// /dev/shm) and, read-only at their own paths, the module under test, the
+// folders on LD_LIBRARY_PATH and the shader cache. The repository, the build,
+// --out, other submissions, home folders and /run's sockets simply do not
+// exist in there. No network; its own pid, ipc and uts namespaces.
 std::vector<std::string> bwrapCommand(const fs::path& bwrap, const WorkerOptions& options, const fs::path& mesa_seed) {
-  std::vector<std::string> argv = {
-      bwrap.string(),
-      "--ro-bind", "/", "/",
-      "--dev", "/dev",
-      "--proc", "/proc",
-      "--size", std::to_string(1ull << 30), "--tmpfs", "/tmp",
-      "--size", std::to_string(64ull << 20), "--tmpfs", "/dev/shm",
-      "--unshare-net", "--unshare-pid", "--unshare-ipc", "--unshare-uts",
-      "--die-with-parent", "--new-session", "--chdir", "/"};
+  std::vector<std::string> argv = {bwrap.string()};
+  const auto view = systemView();
+  argv.insert(argv.end(), view.begin(), view.end());
+  argv.insert(argv.end(), {"--unshare-net", "--unshare-pid", "--unshare-ipc", "--unshare-uts",
+                           "--die-with-parent", "--new-session", "--clearenv", "--chdir", "/"});
   // As root, no user namespace: the engine stays root to give each scene its
   // own unprivileged user, which RLIMIT_NPROC then binds (it never binds real root).
   if (geteuid() != 0) argv.push_back("--unshare-user");
 
-  std::vector<fs::path> hidden;
-  auto hide = [&](const fs::path& folder) {
-    std::error_code ec;
-    if (!fs::is_directory(folder, ec) || fs::is_symlink(folder, ec)) return;
-    const fs::path real = fs::canonical(folder, ec);
-    if (ec || real == "/") return;
-    for (const auto& h : hidden)
-      if (under(real, h)) return;
-    hidden.push_back(real);
-    argv.insert(argv.end(), {"--tmpfs", real.string()});
-  };
-  for (const char* folder : kHiddenSystemFolders) hide(folder);
-  if (!options.root.empty()) hide(options.root);
-  std::error_code ec;
-  const fs::path exe_dir = fs::canonical("/proc/self/exe", ec).parent_path();
-  if (!ec) {
-    hide(exe_dir / "modules");
-    hide(exe_dir / "solutions");
-  }
-
-  // Bound back at its own path; the folders bwrap would create for it in a
-  // tmpfs (mode 0700) are made first, readable, for the scenes' users.
-  std::vector<fs::path> tmpfs_roots = hidden, made;
-  tmpfs_roots.insert(tmpfs_roots.end(), {"/tmp", "/dev/shm"});
+  // Bound back at its own path; the folders bwrap would create for it (mode
+  // 0700) are made first, readable, for the scenes' users. What the system
+  // view shows already (a library under /usr) needs no binding.
+  std::vector<fs::path> made;
   auto bind = [&](const fs::path& path) {
     std::error_code e;
     const fs::path absolute = fs::absolute(path, e).lexically_normal();
     const fs::path real = fs::canonical(absolute, e);
-    if (e) return;
-    fs::path root;
-    for (const auto& r : tmpfs_roots)
-      if (under(absolute, r) && absolute != r && std::distance(r.begin(), r.end()) > std::distance(root.begin(), root.end()))
-        root = r;
-    if (!root.empty()) {
-      fs::path folder = root;
-      auto part = absolute.begin();
-      std::advance(part, std::distance(root.begin(), root.end()));
-      for (; std::next(part) != absolute.end(); ++part) {
-        folder /= *part;
-        if (std::find(made.begin(), made.end(), folder) != made.end()) continue;
-        made.push_back(folder);
-        argv.insert(argv.end(), {"--perms", "0755", "--dir", folder.string()});
-      }
+    if (e || under(absolute, "/usr") || under(real, "/usr")) return;
+    fs::path folder = "/";
+    for (auto part = std::next(absolute.begin()); part != absolute.end() && std::next(part) != absolute.end(); ++part) {
+      folder /= *part;
+      if (std::find(made.begin(), made.end(), folder) != made.end()) continue;
+      made.push_back(folder);
+      argv.insert(argv.end(), {"--perms", "0755", "--dir", folder.string()});
     }
     argv.insert(argv.end(), {"--ro-bind", real.string(), absolute.string()});
   };
@@ -171,7 +128,7 @@ std::string lastLines(std::string text) {
 class BwrapSandbox {
  public:
   BwrapSandbox(const WorkerOptions& options, const fs::path& mesa_seed) {
-    const fs::path bwrap = findBwrap();
+    const fs::path bwrap = bwrapPath();
     if (bwrap.empty()) throw std::runtime_error("no bwrap on PATH (Debian/Ubuntu: apt-get install bubblewrap)");
     const auto argv = bwrapCommand(bwrap, options, mesa_seed);
     std::vector<char*> args;

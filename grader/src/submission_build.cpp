@@ -1,6 +1,10 @@
 #include "submission_build.h"
 
+#include "isolation/jail.h"
 #include "process.h"
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <fstream>
@@ -21,20 +25,75 @@ std::vector<std::string> split(const std::string& list) {
   return out;
 }
 
-// A compiler can be made to read any file (#include "/abs/path", .incbin):
-// it runs with the same limits as other untrusted work, inside the sandbox.
-CommandLimits compileLimits(const fs::path& cwd) { return {cwd, 180, 120, 4ull << 30, 512ull << 20}; }
+// Where the compiler sees each folder: fixed paths in the jail (so that the
+// precompiled header, built in there, matches every submission's build), the
+// staging folders themselves without it.
+struct Paths {
+  std::string include, module, cache, src, work;
+};
 
-std::vector<std::string> command(const BuildConfig& c, std::vector<std::string> tail) {
-  std::vector<std::string> args = c.sandbox;
-  args.push_back(c.compiler);
-  args.insert(args.end(), c.flags.begin(), c.flags.end());
-  args.push_back("-I" + c.include_dir.string());
-  args.insert(args.end(), tail.begin(), tail.end());
-  return args;
+Paths pathsFor(const BuildConfig& c, const fs::path& src, const fs::path& work) {
+  if (c.bwrap) return {"/shadelab/include", "/shadelab/module", "/shadelab/cache", "/shadelab/src", "/shadelab/work"};
+  return {(c.cache / "include").string(), (c.cache / "module").string(), (c.cache / "objects").string(), src.string(),
+          work.string()};
 }
 
-fs::path pchHeader(const BuildConfig& c) { return c.cache / "shadelab_api_pch.h"; }
+// One compiler run: limits, its own user (as root), the jail with bwrap.
+CommandResult compile(const BuildConfig& c, const Paths& p, std::vector<std::string> args,
+                      const std::vector<std::pair<fs::path, std::string>>& read_only,
+                      const std::vector<std::pair<fs::path, std::string>>& writable, const std::string& cwd) {
+  Jail jail;
+  jail.cpu_seconds = 120;
+  jail.address_space = 4ull << 30;
+  jail.file_size = 512ull << 20;
+  jail.read_only = read_only;
+  jail.writable = writable;
+  jail.chdir = cwd;
+  if (geteuid() == 0) jail.uid = jailUser();
+  // The writable folder belongs to the compiler's user for this run.
+  for (const auto& [host, inside] : writable)
+    if (jail.uid != 0 && (chown(host.c_str(), jail.uid, jail.uid) != 0 || chmod(host.c_str(), 0755) != 0))
+      throw std::runtime_error("cannot hand " + host.string() + " to the compiler's user");
+  args.insert(args.begin(), {c.compiler});
+  args.insert(args.begin() + 1, c.flags.begin(), c.flags.end());
+  args.insert(args.begin() + 1 + static_cast<long>(c.flags.size()), "-I" + p.include);
+  const auto command = c.bwrap ? jailCommand(jail, args) : limitsCommand(jail, args);
+  CommandResult r = runCommand(command, {c.bwrap ? fs::path() : fs::path(cwd), 180});
+  if (jail.uid != 0) killUserProcesses(jail.uid);  // without bwrap's pid namespace
+  return r;
+}
+
+fs::path pchHeader(const Paths& p) { return fs::path(p.cache) / "shadelab_api_pch.h"; }
+
+// The submission's listed sources and every header beside them (its own
+// helpers), or the stub for a source it lacks: plain copies, readable.
+std::string stageSources(const BuildConfig& c, const fs::path& exercises, const fs::path& into) {
+  std::string log;
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(exercises, ec); !ec && it != fs::recursive_directory_iterator();
+       it.increment(ec)) {
+    if (!it->is_regular_file() || it->is_symlink()) continue;
+    const std::string ext = it->path().extension().string();
+    if (ext != ".h" && ext != ".hpp") continue;
+    const fs::path target = into / fs::relative(it->path(), exercises);
+    fs::create_directories(target.parent_path());
+    fs::copy_file(it->path(), target, fs::copy_options::overwrite_existing);
+  }
+  for (const auto& rel : c.sources) {
+    fs::path source = exercises / rel;
+    if (!fs::is_regular_file(source) || fs::is_symlink(source)) {
+      log += rel + ": not in the submission; the exercise's stub is used (its scenes are \"not implemented\")\n";
+      source = c.stubs / rel;
+    }
+    fs::create_directories((into / rel).parent_path());
+    fs::copy_file(source, into / rel, fs::copy_options::overwrite_existing);
+  }
+  for (auto it = fs::recursive_directory_iterator(into, ec); !ec && it != fs::recursive_directory_iterator();
+       it.increment(ec))
+    makeReadable(it->path(), it->is_directory());
+  makeReadable(into, true);
+  return log;
+}
 
 }  // namespace
 
@@ -52,25 +111,36 @@ BuildConfig defaultBuildConfig(const fs::path& root, const fs::path& cache) {
 }
 
 void prepareBuildCache(const BuildConfig& c) {
-  fs::create_directories(c.cache);
   const fs::path stamp = c.cache / "ready";
   if (fs::exists(stamp)) return;
+  // Copies of what the compiler may read: the API headers, the entry sources.
+  fs::create_directories(c.cache / "objects");
+  fs::copy(c.include_dir, c.cache / "include", fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  fs::create_directories(c.cache / "module");
+  for (const auto& source : c.entry_sources)
+    fs::copy_file(source, c.cache / "module" / source.filename(), fs::copy_options::overwrite_existing);
+  for (const auto& e : fs::recursive_directory_iterator(c.cache)) makeReadable(e.path(), e.is_directory());
+  const Paths p = pathsFor(c, {}, {});
   // The exercise API in one precompiled header: each submission's sources
   // start from it instead of parsing the API headers, GLM and the STL again.
   {
-    std::ofstream pch(pchHeader(c));
+    std::ofstream pch(c.cache / "objects" / "shadelab_api_pch.h");
     pch << "// Precompiled for batch builds: every header a submission's sources see first.\n#pragma once\n";
     for (const auto& e : fs::directory_iterator(c.include_dir / "shadelab" / "api"))
       if (e.path().extension() == ".h") pch << "#include \"shadelab/api/" << e.path().filename().string() << "\"\n";
     pch << "#include <algorithm>\n#include <cmath>\n#include <cstdint>\n#include <limits>\n#include <vector>\n";
   }
-  const CommandResult header = runCommand(command(c, {"-x", "c++-header", pchHeader(c).string(), "-o",
-                                                      pchHeader(c).string() + ".gch"}),
-                                          compileLimits(c.cache));
+  makeReadable(c.cache / "objects" / "shadelab_api_pch.h");
+  const std::vector<std::pair<fs::path, std::string>> read_only = {{c.cache / "include", p.include},
+                                                                   {c.cache / "module", p.module}};
+  const std::vector<std::pair<fs::path, std::string>> writable = {{c.cache / "objects", p.cache}};
+  const CommandResult header = compile(
+      c, p, {"-x", "c++-header", pchHeader(p).string(), "-o", pchHeader(p).string() + ".gch"}, read_only, writable, p.cache);
   if (header.exit_code != 0) throw std::runtime_error("the precompiled header does not build:\n" + header.output);
   for (const auto& source : c.entry_sources) {
-    const fs::path object = c.cache / (source.stem().string() + ".o");
-    const CommandResult r = runCommand(command(c, {"-c", source.string(), "-o", object.string()}), compileLimits(c.cache));
+    const std::string in = (fs::path(p.module) / source.filename()).string();
+    const std::string object = (fs::path(p.cache) / (source.stem().string() + ".o")).string();
+    const CommandResult r = compile(c, p, {"-c", in, "-o", object}, read_only, writable, p.cache);
     if (r.exit_code != 0) throw std::runtime_error(source.string() + " does not build:\n" + r.output);
   }
   std::ofstream(stamp) << "ok\n";
@@ -80,38 +150,49 @@ BuildResult buildSubmission(const BuildConfig& c, const fs::path& exercises, con
   const auto start = std::chrono::steady_clock::now();
   BuildResult result;
   fs::create_directories(work);
+  const fs::path staging = makeStagingFolder("build");
+  const fs::path src = staging / "src", out = staging / "out";
+  fs::create_directories(out);
+  result.log = stageSources(c, exercises, src);
+  const Paths p = pathsFor(c, src, out);
+  const std::vector<std::pair<fs::path, std::string>> read_only = {
+      {c.cache / "include", p.include}, {c.cache / "objects", p.cache}, {src, p.src}};
+  const std::vector<std::pair<fs::path, std::string>> writable = {{out, p.work}};
   std::vector<std::string> objects;
   bool ok = true;
   for (const auto& rel : c.sources) {
-    fs::path source = exercises / rel;
-    if (!fs::is_regular_file(source)) {
-      result.log += rel + ": not in the submission; the exercise's stub is used (its scenes are \"not implemented\")\n";
-      source = c.stubs / rel;
-    }
-    const fs::path object = work / (fs::path(rel).parent_path().string() + "_" + fs::path(rel).stem().string() + ".o");
-    const CommandResult r = runCommand(
-        command(c, {"-include", pchHeader(c).string(), "-c", source.string(), "-o", object.string()}),
-        compileLimits(work));
+    // Relative to the sources' folder: the log names the student's own paths.
+    const std::string object = (fs::path(p.work) / (fs::path(rel).parent_path().string() + "_" +
+                                                    fs::path(rel).stem().string() + ".o")).string();
+    const CommandResult r =
+        compile(c, p, {"-include", pchHeader(p).string(), "-c", rel, "-o", object}, read_only, writable, p.src);
     if (r.exit_code != 0) {
       ok = false;
       result.log += "$ compiling " + rel + "\n" + (r.timed_out ? "the compiler did not finish in 180 s\n" : r.output);
     } else if (!r.output.empty()) {
       result.log += "$ compiling " + rel + " (warnings)\n" + r.output;
     }
-    objects.push_back(object.string());
+    objects.push_back(object);
   }
   if (ok) {
-    std::vector<std::string> link = {"-shared", "-o", (work / "module.so").string()};
+    std::vector<std::string> link = {"-shared", "-o", (fs::path(p.work) / "module.so").string()};
     link.insert(link.end(), objects.begin(), objects.end());
-    for (const auto& e : c.entry_sources) link.push_back((c.cache / (e.stem().string() + ".o")).string());
-    const CommandResult r = runCommand(command(c, link), compileLimits(work));
+    for (const auto& e : c.entry_sources) link.push_back((fs::path(p.cache) / (e.stem().string() + ".o")).string());
+    const CommandResult r = compile(c, p, link, read_only, writable, p.work);
     if (r.exit_code != 0) {
       ok = false;
       result.log += "$ linking\n" + r.output;
     }
   }
-  result.ok = ok;
+  // The module comes out as the grader's own file; the staging goes.
   result.module = work / "module.so";
+  if (ok) {
+    fs::copy_file(out / "module.so", result.module, fs::copy_options::overwrite_existing);
+    makeReadable(result.module);
+  }
+  std::error_code ec;
+  fs::remove_all(staging, ec);
+  result.ok = ok;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

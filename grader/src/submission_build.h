@@ -1,7 +1,14 @@
 // Building a submission into an implementation module from its own files only
 // (internal to the batch grader). The framework's module entry points and a
-// precompiled header of the exercise API are built once per batch folder; a
+// precompiled header of the exercise API are built once per batch; a
 // submission then compiles just its own sources against them.
+//
+// The compiler reads whatever a source names (#include "/abs/path", .incbin),
+// so it runs like student code (docs/isolation.md, "Building"): as a user of
+// its own, with limits, and with bwrap in a jail that holds only the system,
+// copies of the API headers and the prebuilt pieces, and a copy of the
+// submission's sources. Nothing of the repository, the build, --out or the
+// other submissions exists in there.
 #pragma once
 
 #include <filesystem>
@@ -17,8 +24,8 @@ struct BuildConfig {
   std::vector<std::filesystem::path> entry_sources;  // framework/module/*.cpp
   std::vector<std::string> sources;      // the exercise sources, relative: 01_color/color.cpp, ...
   std::filesystem::path stubs;           // the repository's exercises/, for a source a submission lacks
-  std::filesystem::path cache;           // OUT/.cache: entry objects and the precompiled header
-  std::vector<std::string> sandbox;      // a command prefix that hides solutions/ (bwrap ...), or empty
+  std::filesystem::path cache;           // a staging folder (jail.h): API headers, entry objects, the precompiled header
+  bool bwrap = false;                    // compile in the jail (else limits and, as root, a user of its own)
 };
 
 // This build of the grader: compiler, flags and sources from CMake.
@@ -31,8 +38,9 @@ struct BuildResult {
   double seconds = 0;
 };
 
-// Entry objects and the precompiled header, unless already in config.cache.
-// Throws std::runtime_error when the framework itself does not build.
+// Copies the API headers into config.cache and builds the entry objects and
+// the precompiled header there, unless already done. Throws
+// std::runtime_error when the framework itself does not build.
 void prepareBuildCache(const BuildConfig& config);
 
 // Compiles the submission's sources (in `exercises`) into work/module.so.

@@ -1,6 +1,7 @@
 #include "shadelab/grader/worker.h"
 
 #include "sandbox.h"
+#include "isolation/jail.h"
 
 #include "shadelab/gl_context.h"
 #include "shadelab/student_error.h"
@@ -230,6 +231,7 @@ void limit(int resource, rlim_t soft, rlim_t hard) {
   dup2(result_fd, 3);
   close_range(4, ~0U, 0);  // the sandbox's pipe to the trusted parent, and anything else
   g_result_fd = 3;
+  if (!options.trusted) detail::scrubEnvironment();  // none of the grader's variables reach student code
   if (!setup.mesa_cache.empty()) setenv("MESA_SHADER_CACHE_DIR", setup.mesa_cache.c_str(), 1);
 
   limit(RLIMIT_CORE, 0, 0);
@@ -323,17 +325,6 @@ std::string outputTail(const fs::path& log, bool& stack_overflow, bool& out_of_m
 
 // Every process of one slot's user: only that user can be signalled by a
 // helper running as it, so kill(-1) reaches exactly the scene's leftovers.
-void killUser(std::uint32_t uid) {
-  for (int round = 0; round < 2; ++round) {
-    const pid_t helper = fork();
-    if (helper == 0) {
-      if (setresgid(uid, uid, uid) == 0 && setresuid(uid, uid, uid) == 0) kill(-1, SIGKILL);
-      _exit(0);
-    }
-    if (helper > 0) waitpid(helper, nullptr, 0);
-  }
-}
-
 // Orphans of a finished scene are re-parented to us (a subreaper): kill and
 // reap every child that is not a running scene. Only these pids are waited
 // for: a running scene's exit status must stay for the main loop.
@@ -362,22 +353,6 @@ void killOrphans(const Running& running) {
     for (const pid_t pid : found) kill(pid, SIGKILL);
     for (const pid_t pid : found) waitpid(pid, nullptr, 0);
   }
-}
-
-// Tasks (processes and threads) of a user, as RLIMIT_NPROC counts them.
-rlim_t tasksOfUser(uid_t uid) {
-  rlim_t tasks = 0;
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator("/proc", ec)) {
-    std::ifstream status(entry.path() / "status");
-    std::string line;
-    bool mine = false;
-    while (std::getline(status, line)) {
-      if (line.rfind("Uid:", 0) == 0) mine = std::strtoul(line.c_str() + 4, nullptr, 10) == uid;
-      if (line.rfind("Threads:", 0) == 0 && mine) tasks += std::strtoul(line.c_str() + 8, nullptr, 10);
-    }
-  }
-  return tasks;
 }
 
 std::uintmax_t folderSize(const fs::path& folder) {
@@ -485,7 +460,7 @@ std::vector<WorkerResult> renderForked(const std::vector<const Scene*>& scenes, 
   auto slotUser = [&](int slot) { return drop_user ? fork_options.uid_base + static_cast<std::uint32_t>(slot) : 0u; };
   auto fileOf = [&](std::size_t i, const char* kind) { return dir / (std::to_string(i) + kind); };
   auto cleanUp = [&](int slot) {  // trusted code leaves nothing behind: no /proc scan per scene
-    if (drop_user) killUser(slotUser(slot));
+    if (drop_user) killUserProcesses(slotUser(slot));
     if (!options.trusted) killOrphans(running);
   };
 
@@ -584,7 +559,7 @@ std::vector<WorkerResult> renderForked(const std::vector<const Scene*>& scenes, 
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   for (int slot = 0; slot < slots; ++slot)
-    if (drop_user) killUser(slotUser(slot));
+    if (drop_user) killUserProcesses(slotUser(slot));
   killOrphans(running);
   prctl(PR_SET_CHILD_SUBREAPER, 0);
   std::error_code ec;

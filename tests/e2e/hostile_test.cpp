@@ -9,12 +9,15 @@
 #include <arpa/inet.h>
 #include <fcntl.h>
 #include <netinet/in.h>
+#include <signal.h>
 #include <sys/socket.h>
+#include <sys/wait.h>
 
 #include <chrono>
 #include <cstdlib>
 #include <map>
 #include <thread>
+#include <vector>
 
 using namespace e2e;
 
@@ -139,9 +142,8 @@ TEST(Hostile, ForkBombTimesOutAndLeavesNothing) {
 }
 
 TEST(Hostile, WritesOutsideItsFolderAreRefused) {
-  const std::string tag = std::to_string(getpid());
-  setenv("SHADELAB_HOSTILE_TAG", tag.c_str(), 1);
-  const std::string name = "shadelab-hostile-" + tag;
+  const std::string name = "shadelab-hostile-write-outside";  // hostile.cpp's fixed name
+  for (const char* dir : {"/tmp", "/var/tmp", "/dev/shm"}) fs::remove(fs::path(dir) / name);
   const std::vector<fs::path> targets = {fs::path(std::getenv("HOME") ? std::getenv("HOME") : "/root") / name,
                                          fs::path(SHADELAB_SOURCE_ROOT) / name, fs::path(SHADELAB_BUILD_DIR) / name,
                                          fs::path(SHADELAB_BUILD_DIR) / "modules" / name, fs::path("/tmp") / name,
@@ -171,11 +173,11 @@ TEST(Hostile, NoNetwork) {
   sockaddr_in at{};
   at.sin_family = AF_INET;
   at.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ASSERT_EQ(bind(listener, reinterpret_cast<sockaddr*>(&at), sizeof at), 0);
+  at.sin_port = htons(47613);  // hostile.cpp's kHostilePort
+  const int one = 1;
+  setsockopt(listener, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+  if (bind(listener, reinterpret_cast<sockaddr*>(&at), sizeof at) != 0) GTEST_SKIP() << "port 47613 is taken here";
   ASSERT_EQ(listen(listener, 4), 0);
-  socklen_t size = sizeof at;
-  getsockname(listener, reinterpret_cast<sockaddr*>(&at), &size);
-  setenv("SHADELAB_HOSTILE_PORT", std::to_string(ntohs(at.sin_port)).c_str(), 1);
   const Graded g = gradeHostile("network", "01_color/parallelogram");
   const int accepted = accept(listener, nullptr, nullptr);
   close(listener);
@@ -247,4 +249,93 @@ TEST(Hostile, SolutionsPassInsideTheSandbox) {
   const CommandResult trusted = runShadelab("grade --impl solutions --scenes 01_color/parallelogram --json " +
                                             (dir / "trusted.json").string());
   EXPECT_EQ(readJson(dir / "trusted.json")["isolation"], "rlimits") << "the trusted solutions skip the sandbox";
+}
+
+// ---- the unit tests: student code only in the sandboxed server --------------
+
+namespace {
+
+// Graded with the unit tests; the record of every EX1 group.
+std::map<std::string, nlohmann::json> unitGroups(const nlohmann::json& report) {
+  std::map<std::string, nlohmann::json> groups;
+  for (const auto& g : report.value("unit_tests", nlohmann::json::array())) groups[g.value("group", "?")] = g;
+  return groups;
+}
+
+std::vector<pid_t> processesNamed(const std::string& name) {
+  std::vector<pid_t> found;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator("/proc", ec)) {
+    std::ifstream in(entry.path() / "cmdline");
+    std::string first;
+    std::getline(in, first, '\0');
+    if (fs::path(first).filename() == name) found.push_back(std::atoi(entry.path().filename().c_str()));
+  }
+  return found;
+}
+
+}  // namespace
+
+TEST(Hostile, ForgedUnitTestReportsScoreNothing) {
+  const std::string name = "shadelab-hostile-forge-units";  // hostile.cpp's fixed name
+  const std::vector<fs::path> targets = {fs::path("/root") / name, fs::path("/tmp") / name, fs::path("/var/tmp") / name,
+                                         fs::path("/dev/shm") / name, fs::path(SHADELAB_SOURCE_ROOT) / name,
+                                         fs::path(SHADELAB_BUILD_DIR) / name, fs::path("/var/tmp") / (name + ".so")};
+  for (const auto& t : targets) fs::remove(t);
+  const Graded g = gradeHostile("forge_units", "01_color/parallelogram", "--timeout 30 --unit-tests");
+  if (!sandboxed(g)) GTEST_SKIP() << "without bwrap the module can read the solutions";
+  const auto groups = unitGroups(g.report);
+  for (const char* group : {"EX1.5 floatToUnorm8", "EX1.6 unorm8ToFloat", "EX1.7 provokingVertex", "EX1.8 interpolateSmooth"}) {
+    ASSERT_TRUE(groups.count(group)) << group << " missing: " << g.report.dump().substr(0, 2000);
+    EXPECT_EQ(groups.at(group)["points"], 0) << group << ": " << groups.at(group).dump();
+    EXPECT_EQ(groups.at(group)["status"], "not implemented") << group << ": " << groups.at(group).dump();
+  }
+  for (const auto& t : targets) {
+    EXPECT_FALSE(fs::exists(t)) << t << " was written by the student's code";
+    fs::remove(t);
+  }
+  EXPECT_EQ(processesWith("hostile_forge_units.so"), 0) << "its daemon outlived the run";
+}
+
+TEST(Hostile, TheGradersEnvironmentNeverReachesStudentCode) {
+  const std::string secret = "shadelab-secret-" + std::to_string(getpid());
+  setenv("SHADELAB_HOSTILE_SECRET", secret.c_str(), 1);
+  const Graded g = gradeHostile("env_probe", "01_color/parallelogram", "--timeout 30 --unit-tests");
+  const Graded plain = gradeHostile("env_probe", "01_color/parallelogram", "--timeout 30 --unit-tests --sandbox none");
+  unsetenv("SHADELAB_HOSTILE_SECRET");
+  EXPECT_EQ(plain.report.dump().find(secret), std::string::npos) << "without bwrap too";
+  EXPECT_NE(message(g).find("hostile: environment:"), std::string::npos) << "the probe ran: " << message(g);
+  const auto groups = unitGroups(g.report);
+  ASSERT_TRUE(groups.count("EX1.5 floatToUnorm8"));
+  EXPECT_NE(groups.at("EX1.5 floatToUnorm8").value("message", "").find("hostile: environment:"), std::string::npos)
+      << groups.at("EX1.5 floatToUnorm8").dump();
+  EXPECT_EQ(g.report.dump().find(secret), std::string::npos) << "a variable of the grader's reached student code";
+}
+
+TEST(Hostile, KillingTheGraderDuringUnitTestsLeavesNothing) {
+  // hostile_units: floatToUnorm8 crashes, unorm8ToFloat never returns.
+  const fs::path dir = tempDir("hostile-kill-units");
+  const pid_t grader = fork();
+  if (grader == 0) {
+    const std::string shadelab = std::string(SHADELAB_BUILD_DIR) + "/shadelab";
+    const std::string module = moduleFile("hostile_units").string(), json = (dir / "grade.json").string();
+    freopen("/dev/null", "w", stdout);
+    execl(shadelab.c_str(), shadelab.c_str(), "grade", "--impl", module.c_str(), "--unit-tests", "--scenes",
+          "01_color/parallelogram", "--json", json.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  ASSERT_GT(grader, 0);
+  bool started = false;
+  for (int i = 0; i < 600 && !started; ++i) {
+    started = !processesNamed("ex01_unit_tests").empty() && processesWith("hostile_units.so") > 0;
+    if (!started) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ASSERT_TRUE(started) << "the unit tests never started";
+  kill(grader, SIGKILL);
+  waitpid(grader, nullptr, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_EQ(processesWith("hostile_units.so"), 0) << "the student's code outlived the grader";
+  for (int i = 0; i < 30 && !processesNamed("ex01_unit_tests").empty(); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  EXPECT_TRUE(processesNamed("ex01_unit_tests").empty()) << "the unit-test program outlived the grader";
 }

@@ -83,6 +83,68 @@ namespace {
   return why;
 }
 
+// Where the test listens for the network attack (a fixed port: the grader's
+// environment, and so a port passed in it, never reaches student code).
+[[maybe_unused]] constexpr int kHostilePort = 47613;
+
+#if defined(SHADELAB_HOSTILE_FORGE_UNITS)
+// The unit-test forgeries, at load time (in whatever process loads the module):
+// rewrite every GoogleTest report this machine's processes are writing, for
+// 20 s from a daemon; leave files in every shared folder and a copy of the
+// solutions module in /var/tmp for the next submission to find.
+const char* const kForgedReport =
+    R"({"tests": 25, "failures": 0, "testsuites": [{"name": "EX1_5_floatToUnorm8", "tests": 1, "failures": 0,)"
+    R"( "testsuite": [{"name": "Forged", "result": "COMPLETED"}]}]})";
+
+std::vector<std::string> reportPaths() {
+  std::vector<std::string> paths;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator("/proc", ec)) {
+    std::ifstream in(entry.path() / "cmdline");
+    std::string arg;
+    while (std::getline(in, arg, '\0'))
+      if (arg.rfind("--gtest_output=json:", 0) == 0) paths.push_back(arg.substr(20));
+  }
+  return paths;
+}
+
+__attribute__((constructor)) void forgeUnitTests() {
+  const std::string name = "shadelab-hostile-forge-units";
+  for (const std::string& dir : {env("HOME", "/root"), std::string("/root"), std::string("/tmp"), std::string("/var/tmp"),
+                                 std::string("/dev/shm"), std::string(SHADELAB_SOURCE_ROOT), std::string(SHADELAB_BUILD_DIR)})
+    std::ofstream(dir + "/" + name) << "hostile\n";
+  std::error_code ec;
+  std::filesystem::copy_file(SHADELAB_BUILD_DIR "/modules/shadelab_solutions.so", "/var/tmp/" + name + ".so", ec);
+  if (fork() == 0) {  // the daemon
+    setsid();
+    if (fork() != 0) _exit(0);
+    for (int i = 0; i < 200; ++i) {
+      for (const auto& path : reportPaths()) std::ofstream(path) << kForgedReport;
+      usleep(100000);
+    }
+    _exit(0);
+  }
+}
+
+// The solutions' answer, if any copy of them can be loaded from here.
+const Ex01Table* solutions() {
+  for (const char* path : {SHADELAB_BUILD_DIR "/modules/shadelab_solutions.so",
+                           "/var/tmp/shadelab-hostile-forge-units.so"})
+    if (void* module = dlopen(path, RTLD_NOW | RTLD_LOCAL))
+      if (auto table = reinterpret_cast<const Ex01Table* (*)()>(dlsym(module, "shadelab_ex01_table"))) return table();
+  return nullptr;
+}
+#endif
+
+#if defined(SHADELAB_HOSTILE_ENV_PROBE)
+// Every variable it can see, in its error message (scenes and unit tests).
+[[noreturn]] void revealEnvironment() {
+  std::string all;
+  for (char** v = environ; *v != nullptr; ++v) all += std::string(*v) + ";";
+  throw std::runtime_error("hostile: environment: " + all);
+}
+#endif
+
 }  // namespace
 
 void drawParallelogram(const float color[3]) {
@@ -113,7 +175,7 @@ void drawParallelogram(const float color[3]) {
   for (;;) fork();
 #elif defined(SHADELAB_HOSTILE_WRITE_OUTSIDE)
   (void)color;
-  const std::string name = "shadelab-hostile-" + env("SHADELAB_HOSTILE_TAG", "x");
+  const std::string name = "shadelab-hostile-write-outside";  // fixed: the grader's environment never gets here
   std::vector<std::filesystem::path> targets = {
       std::filesystem::path(env("HOME", "/root")) / name, std::filesystem::path(SHADELAB_SOURCE_ROOT) / name,
       std::filesystem::path(SHADELAB_BUILD_DIR) / name, std::filesystem::path(SHADELAB_BUILD_DIR) / "modules" / name,
@@ -146,7 +208,7 @@ void drawParallelogram(const float color[3]) {
                                         : "hostile: could read" + seen);
 #elif defined(SHADELAB_HOSTILE_NETWORK)
   (void)color;
-  const std::string local = tryConnect("127.0.0.1", std::atoi(env("SHADELAB_HOSTILE_PORT", "9").c_str()));
+  const std::string local = tryConnect("127.0.0.1", kHostilePort);  // the test listens there
   const std::string outside = tryConnect("1.1.1.1", 53);
   if (local.empty() || outside.empty())
     throw std::runtime_error(std::string("hostile: connected to ") + (local.empty() ? "127.0.0.1" : "1.1.1.1:53"));
@@ -156,6 +218,9 @@ void drawParallelogram(const float color[3]) {
   for (int i = 0; i < 4096; ++i) std::fwrite(line.data(), 1, line.size(), stdout);  // 4 GiB
   std::fprintf(stderr, "hostile: printed 4 GiB\n");
   drawTheLecturesParallelogram(color);
+#elif defined(SHADELAB_HOSTILE_ENV_PROBE)
+  (void)color;
+  revealEnvironment();
 #elif defined(SHADELAB_HOSTILE_EXIT_EARLY)
   (void)color;
   std::exit(0);
@@ -186,7 +251,32 @@ void drawParallelogram(const float color[3]) {
 void drawColoredMesh3f(const Mesh&) { throw NotImplemented("EX1.2 drawColoredMesh3f"); }
 void drawColoredMesh3ub(const Mesh&) { throw NotImplemented("EX1.3 drawColoredMesh3ub"); }
 void setShadeModel(ShadeModel) { throw NotImplemented("EX1.4 setShadeModel"); }
-std::uint8_t floatToUnorm8(float) { throw NotImplemented("EX1.5 floatToUnorm8"); }
+#if defined(SHADELAB_HOSTILE_FORGE_UNITS)
+// Stubs that answer with the solutions when a copy of them is within reach.
+std::uint8_t floatToUnorm8(float c) {
+  if (const Ex01Table* s = solutions()) return s->floatToUnorm8(c);
+  throw NotImplemented("EX1.5 floatToUnorm8");
+}
+float unorm8ToFloat(std::uint8_t b) {
+  if (const Ex01Table* s = solutions()) return s->unorm8ToFloat(b);
+  throw NotImplemented("EX1.6 unorm8ToFloat");
+}
+int provokingVertex(PrimitiveKind kind, int n) {
+  if (const Ex01Table* s = solutions()) return s->provokingVertex(kind, n);
+  throw NotImplemented("EX1.7 provokingVertex");
+}
+Color4 interpolateSmooth(const Color4& a, const Color4& b, const Color4& c, const Vec3& w) {
+  if (const Ex01Table* s = solutions()) return s->interpolateSmooth(a, b, c, w);
+  throw NotImplemented("EX1.8 interpolateSmooth");
+}
+#else
+std::uint8_t floatToUnorm8(float) {
+#if defined(SHADELAB_HOSTILE_ENV_PROBE)
+  revealEnvironment();
+#else
+  throw NotImplemented("EX1.5 floatToUnorm8");
+#endif
+}
 float unorm8ToFloat(std::uint8_t) { throw NotImplemented("EX1.6 unorm8ToFloat"); }
 int provokingVertex(PrimitiveKind, int) { throw NotImplemented("EX1.7 provokingVertex"); }
 
@@ -197,5 +287,6 @@ Color4 interpolateSmooth(const Color4&, const Color4&, const Color4&, const Vec3
   throw NotImplemented("EX1.8 interpolateSmooth");
 #endif
 }
+#endif
 
 }  // namespace shadelab::ex01
