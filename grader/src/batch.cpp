@@ -8,6 +8,7 @@
 #include "printable.h"
 #include "submission.h"
 #include "submission_build.h"
+#include "isolation/jail.h"
 
 #include <nlohmann/json.hpp>
 
@@ -184,23 +185,6 @@ class Progress {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
-// The compiler and the archiver read what the submission names: inside
-// bubblewrap they see neither the solutions nor the built modules.
-std::vector<std::string> sandboxPrefix(const BatchOptions& o, const fs::path& cache, const fs::path& work) {
-  if (isolationFor(o.workers) != "bwrap") return {};
-  std::vector<std::string> args = {"bwrap", "--ro-bind", "/", "/", "--dev", "/dev", "--proc", "/proc",
-                                   "--tmpfs", "/tmp", "--unshare-all", "--die-with-parent", "--new-session"};
-  // After the fresh /tmp (the repository, --out or both may live under /tmp):
-  // the repository read-only, then its instructor parts hidden again.
-  const fs::path root = fs::absolute(o.root);
-  args.insert(args.end(), {"--ro-bind", root.string(), root.string()});
-  for (const fs::path& hidden : {root / "solutions", fs::absolute(o.build_dir) / "modules"})
-    if (fs::exists(hidden)) args.insert(args.end(), {"--tmpfs", hidden.string()});
-  if (cache != work) args.insert(args.end(), {"--ro-bind", cache.string(), cache.string()});
-  args.insert(args.end(), {"--bind", work.string(), work.string(), "--"});
-  return args;
-}
-
 void writeCompileReport(const fs::path& dir, const std::string& id, const std::string& log) {
   std::string html = "<!doctype html><html lang=\"en\"><meta charset=\"utf-8\"><title>" + detail::escapeMarkup(id) +
                      ": did not compile</title><body style=\"font:15px system-ui;max-width:1000px;margin:auto\">"
@@ -265,9 +249,15 @@ int runBatch(const BatchOptions& o, std::ostream& out) {
   out << "batch: " << mine.size() << " of " << submissions.size() << " submissions in shard " << o.shard.index << "/"
       << o.shard.count << ", isolation " << isolationFor(o.workers) << "\n";
 
-  detail::BuildConfig config = detail::defaultBuildConfig(o.root, fs::absolute(o.out / ".cache" / "build"));
-  fs::create_directories(config.cache);
-  config.sandbox = sandboxPrefix(o, config.cache, config.cache);
+  // The prebuilt pieces, in a folder the compiler's users can reach; gone
+  // with this run (submission_build.h: the compiler runs like student code).
+  const fs::path build_cache = detail::makeStagingFolder("build-cache");
+  struct RemoveAtEnd {
+    fs::path folder;
+    ~RemoveAtEnd() { std::error_code ec; fs::remove_all(folder, ec); }
+  } remove_cache{build_cache};
+  detail::BuildConfig config = detail::defaultBuildConfig(o.root, build_cache);
+  config.bwrap = isolationFor(o.workers) == "bwrap";
   detail::prepareBuildCache(config);
   writeGradebook(o.out);
 
@@ -306,9 +296,7 @@ int runBatch(const BatchOptions& o, std::ostream& out) {
         progress.done(detail::printable(s.id), "unchanged since it was graded: skipped");
         continue;
       }
-      detail::BuildConfig mine_config = config;
-      mine_config.sandbox = sandboxPrefix(o, config.cache, work);
-      const detail::BuildResult build = detail::buildSubmission(mine_config, exercises, work / "build");
+      const detail::BuildResult build = detail::buildSubmission(config, exercises, work / "build");
       log = build.log;
       build_seconds = build.seconds;
       if (build.ok) module = build.module; else status = "compile error";
