@@ -76,6 +76,10 @@ shadelab_add_implementation(hostile_units modules/hostile_units.cpp
   "${PROJECT_SOURCE_DIR}/exercises/02_lighting/lighting.cpp"
   "${PROJECT_SOURCE_DIR}/exercises/03_texture/texture.cpp")
 add_dependencies(cli_tests shadelab hostile_color hostile_units)
+# Exercise-01 functions that forge the unit-test proxy's replies from inside the server.
+shadelab_add_implementation(hostile_replies modules/hostile_replies.cpp
+  "${PROJECT_SOURCE_DIR}/exercises/02_lighting/lighting.cpp"
+  "${PROJECT_SOURCE_DIR}/exercises/03_texture/texture.cpp")
 
 if(TARGET shadelab_solutions)
   shadelab_add_test(mistakes_tests
@@ -167,7 +171,7 @@ shadelab_add_test(hostile_tests
   e2e/hostile_test.cpp
   LABELS e2e
   LIBS shadelab::framework)
-add_dependencies(hostile_tests shadelab ${_hostile_modules})
+add_dependencies(hostile_tests shadelab ${_hostile_modules} hostile_replies hostile_units)
 if(TARGET shadelab_solutions)
   add_dependencies(hostile_tests shadelab_solutions)
 endif()

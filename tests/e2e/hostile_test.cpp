@@ -339,3 +339,25 @@ TEST(Hostile, KillingTheGraderDuringUnitTestsLeavesNothing) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   EXPECT_TRUE(processesNamed("ex01_unit_tests").empty()) << "the unit-test program outlived the grader";
 }
+
+TEST(Hostile, ForgedRepliesCostTheirGroup) {
+  // hostile_replies writes its own replies into the shared call channel.
+  const fs::path dir = tempDir("hostile-replies");
+  const CommandResult run = runShadelab("grade --impl " + moduleFile("hostile_replies").string() +
+                                        " --unit-tests --scenes 01_color/parallelogram --json " +
+                                        (dir / "grade.json").string());
+  ASSERT_TRUE(fs::exists(dir / "grade.json")) << run.output;
+  const auto groups = unitGroups(readJson(dir / "grade.json"));
+  const auto expect = [&](const char* group, const char* status, const char* words) {
+    ASSERT_TRUE(groups.count(group)) << group;
+    const auto& g = groups.at(group);
+    EXPECT_EQ(g["status"], status) << g.dump();
+    EXPECT_EQ(g["points"], 0) << g.dump();
+    EXPECT_NE(g.value("message", "").find(words), std::string::npos) << g.dump();
+  };
+  expect("EX1.5 floatToUnorm8", "error", "over the size limit");
+  expect("EX1.6 unorm8ToFloat", "error", "unknown kind");
+  expect("EX1.7 provokingVertex", "error", "in the middle of a call");  // as exit() in a scene
+  EXPECT_EQ(groups.at("EX1.8 interpolateSmooth")["status"], "pass") << "the honest group still counts";
+  EXPECT_EQ(processesWith("hostile_replies.so"), 0);
+}

@@ -70,16 +70,18 @@ class Connection {
     switch (channel_->awaitReply(reply, Clock::now() + seconds(timeout_), alive)) {
       case FrameStatus::Ok: break;
       case FrameStatus::Closed: fail(Why::Crashed, "the student's code " + reap());
-      case FrameStatus::TooLong: stop(); fail(Why::Malformed, "the student's code sent a reply over the size limit");
+      case FrameStatus::TooLong: fail(Why::Malformed, "the student's code sent a reply over the size limit");
       case FrameStatus::TimedOut:
-        stop();
         fail(Why::TimedOut, "the student's code did not answer within " + std::to_string(int(timeout_)) +
                                 " s (an endless loop?)");
     }
     return unpack(reply);
   }
 
+  // The server that failed is never called again: the next group starts a
+  // fresh one (a server stuck in a forged reply would answer nothing).
   [[noreturn]] void fail(Why why, const std::string& text) {
+    stop();
     failure_ = CallFailed(why, text);
     throw *failure_;
   }
@@ -95,6 +97,8 @@ class Connection {
     if (reply.empty()) fail(Why::Malformed, "the student's code sent an empty reply");
     const auto kind = static_cast<ReplyKind>(reply[0]);
     if (kind == ReplyKind::Value) return reply.substr(1);
+    if (kind != ReplyKind::NotImplemented && kind != ReplyKind::Exception)
+      fail(Why::Malformed, "the student's code sent a reply of unknown kind");
     std::string text;
     try {
       wire::Reader r(reply.data() + 1, reply.size() - 1);
@@ -104,8 +108,7 @@ class Connection {
       fail(Why::Malformed, "the student's code sent a malformed reply");
     }
     if (kind == ReplyKind::NotImplemented) throw NotImplemented(text);
-    if (kind == ReplyKind::Exception) throw std::runtime_error(text);
-    fail(Why::Malformed, "the student's code sent a reply of unknown kind");
+    throw std::runtime_error(text);
   }
 
   void start() {
