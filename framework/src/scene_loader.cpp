@@ -25,7 +25,7 @@
 //                      | "plane" (+ "nx" = 1, "ny" = 1)
 //                      | "torus" (+ "major_radius" = 1, "minor_radius" = 0.25,
 //                                   "rings" = 32, "sides" = 16)
-//                      | "obj" (+ "file", relative to the scene file's folder)},
+//                      | "obj" (+ "file", relative to the scene file's folder and inside it)},
 //               required unless "draw" is "parallelogram"
 //       "transform": {"translate": [x, y, z], "rotate": [degrees, ax, ay, az],
 //                     "scale": [x, y, z] or a number},
@@ -132,6 +132,11 @@ constexpr std::size_t kMaxLights = 8;
 // Scene and grading.json files are read whole before parsing; the largest
 // scene is about 2 KB, so this only stops the wrong file (or a hostile one).
 constexpr std::uintmax_t kMaxJsonFileBytes = 4u << 20;
+// What one scene may make, over all its objects: a 70-byte scene asking for a
+// 4096 x 4096 sphere took 1.3 GB and 16 s, twenty 4096^2 textures 1.4 GB. The
+// largest scenes have about 5000 vertices and 6 x 1024^2 texels.
+constexpr std::size_t kMaxSceneVertices = 1u << 20;  // ~75 MB of mesh, e.g. a 1023 x 1023 sphere
+constexpr std::size_t kMaxSceneTexels = 1u << 24;    // 64 MiB as 8-bit RGBA, e.g. one 4096^2 texture
 
 // A value of the document with its JSON pointer (for positions) and its path as
 // the messages spell it, e.g. "objects[0].material.shininess".
@@ -417,10 +422,26 @@ class Loader {
   Grading parseGrading(const Node& node, Grading base, bool allow_visibility = true) const;
   Tolerance parseTolerance(const Node& node, Tolerance base) const;
 
+  // Adds `amount` to a scene-wide count (vertices_, texels_); fails at `node`
+  // when that goes over `budget`. Generators are charged before they run.
+  void spend(const Node& node, std::size_t& used, std::size_t amount, std::size_t budget, const char* what,
+             const std::string& fix) const;
+
   fs::path file_;
   const JsonLocator& locator_;
   Grading defaults_;
+  mutable std::size_t vertices_ = 0, texels_ = 0;
 };
+
+void Loader::spend(const Node& node, std::size_t& used, std::size_t amount, std::size_t budget, const char* what,
+                   const std::string& fix) const {
+  if (amount <= budget && used + amount <= budget) {
+    used += amount;
+    return;
+  }
+  fail(node, name(node) + " would bring the scene to " + std::to_string(used + amount) + " " + what +
+                 ", more than the " + std::to_string(budget) + " a scene may have; " + fix);
+}
 
 const std::string kGlInvalid = " (GL rejects other values with GL_INVALID_VALUE)";
 
@@ -737,11 +758,15 @@ Texture8 Loader::parseTextureImage(const Node& node, std::string& description, t
       fail(*f, "cannot find the texture image " + inQuotes(given) + " (looked for " + inQuotes(path.string()) +
                    "); a relative path starts at the scene file's folder");
     description = path.filename().string();
+    Texture8 image;
     try {
-      return textures::load(path, order);
+      image = textures::load(path, order);
     } catch (const std::exception& e) {
       fail(*f, std::string("cannot read the texture image: ") + e.what());
     }
+    spend(*f, texels_, std::size_t(image.width) * std::size_t(image.height), kMaxSceneTexels, "texels",
+          "use smaller images");
+    return image;
   }
   const auto g = member(node, "generator");
   if (!g) fail(node, "a texture image needs \"file\" or \"generator\"");
@@ -761,6 +786,8 @@ Texture8 Loader::parseTextureImage(const Node& node, std::string& description, t
     b = color(element(*n, 1));
   }
   const std::string size = std::to_string(w) + "x" + std::to_string(h);
+  spend(member(node, "size") ? *member(node, "size") : node, texels_, std::size_t(w) * std::size_t(h),
+        kMaxSceneTexels, "texels", "make the textures smaller");
   switch (gen) {
     case Gen::Checkerboard: {
       const int squares = member(node, "squares") ? integer(*member(node, "squares"), 1, 4096) : 8;
@@ -813,6 +840,8 @@ std::string Loader::parseMesh(const Node& node, Object& object) const {
   Mesh mesh;
   std::string description = kind_name;
   std::string problem;  // what a throwing generator or loader said
+  std::size_t planned = 0;  // the vertices a generator will make, checked before it runs
+  const std::string fewer = "use fewer stacks, slices, rings, sides or cells (or fewer objects)";
   try {
     switch (kind) {
       case Kind::Parallelogram:
@@ -836,14 +865,18 @@ std::string Loader::parseMesh(const Node& node, Object& object) const {
       case Kind::Sphere: {
         checkKeys(node, {"kind", "stacks", "slices"}, context);
         const int stacks = count("stacks", 16, 2), slices = count("slices", 32, 3);
+        planned = std::size_t(stacks + 1) * std::size_t(slices + 1);
         description += " " + std::to_string(stacks) + "x" + std::to_string(slices);
+        spend(node, vertices_, planned, kMaxSceneVertices, "vertices", fewer);
         mesh = meshes::uvSphere(stacks, slices);
         break;
       }
       case Kind::Plane: {
         checkKeys(node, {"kind", "nx", "ny"}, context);
         const int nx = count("nx", 1, 1), ny = count("ny", 1, 1);
+        planned = std::size_t(nx + 1) * std::size_t(ny + 1);
         description += " " + std::to_string(nx) + "x" + std::to_string(ny);
+        spend(node, vertices_, planned, kMaxSceneVertices, "vertices", fewer);
         mesh = meshes::plane(nx, ny);
         break;
       }
@@ -861,8 +894,10 @@ std::string Loader::parseMesh(const Node& node, Object& object) const {
                    number(minor) + ")");
         }
         const int rings = count("rings", 32, 3), sides = count("sides", 16, 3);
+        planned = std::size_t(rings + 1) * std::size_t(sides + 1);
         description += " R=" + number(major) + " r=" + number(minor) + " " + std::to_string(rings) + "x" +
                        std::to_string(sides);
+        spend(node, vertices_, planned, kMaxSceneVertices, "vertices", fewer);
         mesh = meshes::torus(major, minor, rings, sides);
         break;
       }
@@ -895,6 +930,9 @@ std::string Loader::parseMesh(const Node& node, Object& object) const {
     problem = error.what();
   }
   if (!problem.empty()) fail(node, "cannot make the mesh " + inQuotes(description) + ": " + problem);
+  // Charged as made (an OBJ, the small fixed meshes), less what was charged before.
+  if (mesh.positions.size() > planned)
+    spend(node, vertices_, mesh.positions.size() - planned, kMaxSceneVertices, "vertices", fewer);
 
   if (mesh.positions.empty() || mesh.indices.empty()) {
     fail(node, "the mesh " + inQuotes(description) + " has no vertices or no faces");

@@ -107,7 +107,8 @@ NotGraded readNotGraded(const fs::path& out) {
   std::ifstream in(notGradedFile(out));
   if (!in) return list;
   try {
-    for (const auto& [id, status] : nlohmann::json::parse(in).items())
+    const nlohmann::json json = nlohmann::json::parse(in);  // kept alive: items() refers to it
+    for (const auto& [id, status] : json.items())
       if (status.is_string()) list[id] = status.get<std::string>();
   } catch (const nlohmann::json::exception&) {
   }

@@ -74,9 +74,11 @@ class Unpacker {
   }
 
   void directory(const std::string& name) {
+    // "./", the first entry of `tar czf alice.tgz .`, is the folder itself.
+    if (!name.empty() && name.find_first_not_of("./") == std::string::npos && name.find("..") == std::string::npos)
+      return;
     const auto parts = components(name);
-    Fd fd = openParents(name, parts, parts.size());
-    (void)fd;
+    openParents(name, parts, parts.size());
   }
 
   // An open, new, empty file for the entry; finish() sets its mode.

@@ -242,3 +242,47 @@ TEST(Batch, ShardsSplitTheClassAndMergeIntoOneGradebook) {
   EXPECT_EQ(gradebook(dir / "merged"), gradebook(dir / "whole"));
   EXPECT_EQ(runShadelab("batch " + subs.string() + " --out " + (dir / "x").string() + " --shard 4/3").exit_code, 2);
 }
+
+// Entries that are never graded: refused names (a line feed that would forge a
+// progress line, a leading '-' or '.'), a file of another kind, an archive
+// holding a link. Each gets a gradebook row saying why; nothing is built.
+TEST(Batch, RefusedNamesAndArchivesAreListedNotGraded) {
+  const fs::path dir = tempDir("batch-refused"), subs = dir / "submissions", out = dir / "out";
+  const std::string forged = "evil\nalice (1 of 1, ETA 0 s): graded, 100.00 points";  // a name holds no '/'
+  for (const std::string& id : {forged, std::string("-rf"), std::string(".hidden")}) solutionsCopy(subs / id);
+  writeText(subs / "notes.txt", "not a submission");
+  solutionsCopy(dir / "zed_src");
+  fs::create_symlink("/etc/passwd", dir / "zed_src/exercises/01_color/passwd");
+  ASSERT_EQ(run("cd " + (dir / "zed_src").string() + " && cmake -E tar cf " + (subs / "zed.zip").string() +
+                " --format=zip exercises"),
+            0);
+  const CommandResult r = runShadelab("batch " + subs.string() + " --out " + out.string() + kScenes);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(lineStartingWith(r.output, "alice ("), "") << "a name forged a progress line:\n" << r.output;
+
+  // student,status,... with RFC 4180 quoting (the statuses hold commas)
+  std::map<std::string, std::string> status;
+  std::stringstream csv(readText(out / "gradebook.csv"));
+  std::string line;
+  std::getline(csv, line);
+  while (std::getline(csv, line)) {
+    std::vector<std::string> fields(1);
+    bool quoted = false;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      if (quoted && line[i] == '"' && i + 1 < line.size() && line[i + 1] == '"') fields.back() += line[++i];
+      else if (line[i] == '"') quoted = !quoted;
+      else if (line[i] == ',' && !quoted) fields.emplace_back();
+      else fields.back() += line[i];
+    }
+    status[fields.at(0)] = fields.at(1);
+  }
+  EXPECT_EQ(status.size(), 5u) << readText(out / "gradebook.csv");
+  EXPECT_EQ(status["evil\\nalice (1 of 1, ETA 0 s): graded, 100.00 points"].rfind("refused: the name holds a line feed", 0),
+            0u);
+  EXPECT_EQ(status["'-rf"].rfind("refused: the name starts with '-'", 0), 0u) << "a leading '-' is no formula";
+  EXPECT_EQ(status[".hidden"].rfind("refused: the name starts with '.'", 0), 0u);
+  EXPECT_EQ(status["notes.txt"], "not graded: not a folder or a .zip, .tar, .tar.gz or .tgz file");
+  EXPECT_NE(status["zed"].find("\"exercises/01_color/passwd\" is a symbolic link"), std::string::npos) << status["zed"];
+  EXPECT_NE(readText(out / "students/zed/compile.log").find("submit plain files"), std::string::npos);
+  EXPECT_FALSE(fs::exists(out / "students/zed/record.json")) << "not graded, so no record";
+}

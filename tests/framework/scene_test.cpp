@@ -829,6 +829,35 @@ TEST_F(SceneLoader, ObjMeshesComeFromTheScenesFolderOnly) {
   EXPECT_EQ(load(obj("inside.obj")).objects.at(0).mesh.positions.size(), 3u);
 }
 
+TEST_F(SceneLoader, MeshesAndTexturesHaveASceneWideBudget) {
+  // A 70-byte scene asked for a 4096 x 4096 sphere: 1.3 GB and 16 s.
+  const std::string huge = withObject(R"("mesh": {"kind": "sphere", "stacks": 4096, "slices": 4096})");
+  const fs::path path = write(huge);
+  const auto run = testing::runInChild([&] { loadScene(path); });
+  ASSERT_TRUE(run.finished && run.threw);
+  EXPECT_EQ(run.message.rfind(path.string() + ":1:23: error: objects[0].mesh would bring the scene to 16785409 "
+                                              "vertices, more than the 1048576 a scene may have",
+                              0),
+            0u)
+      << run.message;
+  EXPECT_LT(run.peak_rss_mib, 200);
+  // Each object within the bound, together over it: the third sphere is refused.
+  std::string three = "{\"objects\": [";
+  for (int i = 0; i < 3; ++i)
+    three += std::string(i ? ", " : "") + R"({"mesh": {"kind": "sphere", "stacks": 700, "slices": 700}})";
+  expectError(three + "]}", 1, 143, {"objects[2].mesh", "more than the 1048576"});
+  // Many small objects add up too (4 MiB holds 100,000 cubes of 24 vertices).
+  std::string cubes = "{\"objects\": [";
+  for (int i = 0; i < 50000; ++i) cubes += std::string(i ? "," : "") + R"({"mesh": {"kind": "cube"}})";
+  EXPECT_NE(failure(cubes + "]}").message.find("objects[43690].mesh would bring the scene to 1048584 vertices"),
+            std::string::npos);
+  // Textures: one 4096^2 is fine, a second is over.
+  const std::string texture = R"({"mesh": {"kind": "quad"}, "texture": {"image": {"generator": "gradient", "size": [4096, 4096]}}})";
+  EXPECT_EQ(load("{\"objects\": [" + texture + "]}").objects.size(), 1u);
+  expectError("{\"objects\": [" + texture + ",\n" + texture + "]}", 2, 83,
+              {"objects[1].texture.image.size would bring the scene to 33554432 texels", "16777216"});
+}
+
 TEST_F(SceneLoader, MalformedObjIsReportedWithItsLine) {
   write("v 0 0 0\nv 1 0 0\nv 0 1 nan\nf 1 2 3\n", "nan.obj");
   expectError(withObject(R"("mesh": {"kind": "obj", "file": "nan.obj"})"), 1, 23,

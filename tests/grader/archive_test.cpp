@@ -148,6 +148,7 @@ class Unpack : public ::testing::Test {
 
 TEST_F(Unpack, GoodArchivesUnpackExactlyWithPlainModes) {
   const std::vector<Entry> entries = {
+      {"./", AE_IFDIR, "", 0, 0755},  // what `tar czf alice.tgz .` starts with
       {"exercises/", AE_IFDIR, "", 0, 0755},
       {"exercises/01_color/color.cpp", AE_IFREG, "int f() { return 1; }\n"},
       {"./exercises/02_lighting/lighting.cpp", AE_IFREG, std::string("a\0b", 3)},
