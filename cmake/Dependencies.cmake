@@ -48,7 +48,7 @@ find_package(glfw3 3.3 CONFIG QUIET)
 shadelab_require_package(glfw3_FOUND "GLFW 3.3" "libglfw3-dev")
 
 # GL headers only: the GL libraries themselves are loaded at run time by the
-# chosen context backend (OSMesa or EGL), never linked (DESIGN.md §3.2).
+# chosen context backend (OSMesa or EGL), never linked (docs/architecture.md §2).
 find_path(SHADELAB_GL_INCLUDE_DIR GL/gl.h)
 shadelab_require_package(SHADELAB_GL_INCLUDE_DIR "OpenGL headers (GL/gl.h)" "libgl-dev")
 find_path(SHADELAB_OSMESA_INCLUDE_DIR GL/osmesa.h)

@@ -1,7 +1,7 @@
 # shadelab_add_implementation(NAME SOURCES...)
 # Builds one implementation (the student's exercises/ or the instructor's
 # solutions/) as a dlopen-able module. Its gl* symbols stay undefined and bind
-# to whatever GL library the host loaded (DESIGN.md §3.2).
+# to whatever GL library the host loaded (docs/architecture.md §2).
 function(shadelab_add_implementation name)
   add_library(${name} MODULE ${ARGN} ${SHADELAB_MODULE_ENTRY_SOURCES})
   target_link_libraries(${name} PRIVATE shadelab::api shadelab::warnings)

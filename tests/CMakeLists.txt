@@ -203,3 +203,9 @@ if(TARGET shadelab_solutions)
     COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/kit/check_kit.sh" $<TARGET_FILE:shadelab> "${PROJECT_SOURCE_DIR}")
   set_tests_properties(kit.builds_and_passes_its_own_tests PROPERTIES LABELS kit TIMEOUT 3000)
 endif()
+
+# The repository stands alone: no comment or document cites notes outside it,
+# and every docs/<name>.md named in a comment or a document exists. Also in a kit.
+add_test(NAME docs.no_references_outside_the_repository
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/docs/check_references.sh" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(docs.no_references_outside_the_repository PROPERTIES LABELS docs TIMEOUT 60)

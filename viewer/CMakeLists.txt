@@ -1,7 +1,7 @@
 # shadelab-view: the interactive viewer (docs/viewer.md). It renders through the
 # grader's headless path (shadelab::renderScene) and only displays the result in a
 # GLFW window; every GL call of its own goes through pointers from
-# glfwGetProcAddress (DESIGN.md §3.6).
+# glfwGetProcAddress (docs/architecture.md §6).
 
 pkg_check_modules(IMGUI QUIET IMPORTED_TARGET imgui)
 shadelab_require_package(IMGUI_FOUND "Dear ImGui (pkg-config imgui)" "libimgui-dev")

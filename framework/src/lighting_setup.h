@@ -17,7 +17,7 @@ Scene withStudentNormals(const Scene& scene, const Ex02Table& ex);
 
 // Light positions through the view matrix, spot directions through its upper 3x3:
 // exactly what GL does to glLightfv(GL_POSITION / GL_SPOT_DIRECTION) when the
-// view is on the modelview stack (gl-numerics.md §1.5).
+// view is on the modelview stack (docs/gl-numerics.md §1.5).
 std::vector<Light> eyeSpaceLights(const Scene& scene);
 
 }  // namespace shadelab::detail

@@ -1,7 +1,7 @@
 // Framework internals: students need not read this.
 // The gouraud pipeline: the student's shade() runs once per vertex on the CPU;
 // the colors are drawn with lighting off and GL interpolates them, which is
-// exactly what fixed-function lighting does (DESIGN.md §3.3).
+// exactly what fixed-function lighting does (docs/architecture.md §3).
 #include "framebuffer.h"
 #include "lighting_setup.h"
 #include "pipelines.h"

@@ -1,5 +1,5 @@
 // Framework internals: students need not read this.
-// The pipelines (DESIGN.md §3.3). Each draws `scene` into a fresh context.
+// The pipelines (docs/architecture.md §3). Each draws `scene` into a fresh context.
 #pragma once
 
 #include "shadelab/gl_api.h"

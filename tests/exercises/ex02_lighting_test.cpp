@@ -12,7 +12,7 @@
 // Tolerances. The module computes in float32 and the expectations in double:
 //  * a plain formula (a handful of float operations on values of size ~1) is
 //    off by a few float ulps, so results must agree within 1e-5 relative
-//    (the budget of shared/reference/gl-numerics.md §5.7);
+//    (the budget of docs/gl-numerics.md §5.7);
 //  * a dot product of float unit vectors (after a float normalize) is off by
 //    up to kBaseError absolute, and x^s multiplies that error by s x^(s-1):
 //    powers get powTolerance(), which grows with the shininess (§2.4, §5.6);
@@ -661,7 +661,7 @@ EX02_TEST(EX2_6_spotlightFactor, Cutoff90BaseJustBelowZero) {
 EX02_TEST(EX2_6_spotlightFactor, Cutoff0IsOnlyTheAxis) {
   // GL 2.1 spec (and the contract): inside is c >= cos(0) = 1, so a point
   // exactly on the axis (c = 1) gets 1^exponent = 1. Mesa 22.3 tests strictly
-  // (c > cos) and gives 0 there (gl-numerics.md §2.3); this checks the spec.
+  // (c > cos) and gives 0 there (docs/gl-numerics.md §2.3); this checks the spec.
   for (float e : {0.0f, 1.0f, 128.0f}) {
     expectSpotIs(ex02, kDown, {0, 0, -5}, e, 0, 1, "cutoff 0, exactly on the axis: GL spec 1 (Mesa: 0)");
     expectSpotIs(ex02, kDown, kDown, e, 0, 1, "cutoff 0, exactly on the axis: GL spec 1 (Mesa: 0)");

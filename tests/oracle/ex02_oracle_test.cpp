@@ -1,9 +1,9 @@
-// The Mesa oracle for exercise 02 (DESIGN.md §3.4): for every lit scene, the
+// The Mesa oracle for exercise 02 (docs/architecture.md §4): for every lit scene, the
 // solutions' per-vertex shade() (gouraud pipeline) must match Mesa's own
 // fixed-function lighting of the same scene (the gl pipeline, through the
 // solutions' glLight/glMaterial calls) within 1/255 per channel.
 //
-// Excluded, each for a stated reason (gl-numerics.md §2.3, §5):
+// Excluded, each for a stated reason (docs/gl-numerics.md §2.3, §5, §6):
 //  - specular_model "phong": GL has no r.v term, so there is no Mesa twin;
 //  - shininess exactly 0 with an attenuated or spot light: Mesa computes
 //    (n.l)^(n.l) for the specular factor where GL 2.1 says 1;

@@ -5,7 +5,7 @@
 //
 // llvmpipe samples RGBA8 textures with REPEAT/CLAMP_TO_EDGE on an 8-bit
 // fixed-point path that is off by up to 1.3/255 from the exact formula
-// (gl-numerics.md §3.2); GALLIVM_PERF=no_aos_sampling selects its float path,
+// (docs/gl-numerics.md §3.2); GALLIVM_PERF=no_aos_sampling selects its float path,
 // which matches exactly, so it is set for this whole test binary (it changes
 // nothing for the untextured exercise-01/02 oracles). Mesa reads it once, when
 // the first context is created.

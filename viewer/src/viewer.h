@@ -1,6 +1,6 @@
 // The interactive viewer: a GLFW window showing scenes rendered through the
 // grader's headless path (shadelab::renderScene), never by the window's own GL
-// (DESIGN.md §3.6). See docs/viewer.md.
+// (docs/architecture.md §6). See docs/viewer.md.
 #pragma once
 
 #include <filesystem>

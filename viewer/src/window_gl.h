@@ -1,7 +1,7 @@
 // The GL entry points the viewer's window uses, as pointers from
 // glfwGetProcAddress. Never call plain gl* in the viewer: libOSMesa is loaded
 // with RTLD_GLOBAL for the headless renderer, and plain gl* would bind to it
-// instead of the window's context (DESIGN.md §3.2, §3.6). The viewer tests check
+// instead of the window's context (docs/architecture.md §2, §6). The viewer tests check
 // that the executable has no undefined gl* symbol.
 #pragma once
 

@@ -1,9 +1,9 @@
 // Framework internals: students need not read this.
 // The GL entry points the framework itself calls, as function pointers fetched
 // from the loaded GL library. The framework never calls plain gl* symbols: they
-// would bind to whichever GL library the dynamic linker saw first (DESIGN.md
-// §3.2, §3.6). Students' modules do call plain gl*; those bind to the library
-// the context backend loaded with RTLD_GLOBAL.
+// would bind to whichever GL library the dynamic linker saw first
+// (docs/architecture.md §2, §6). Students' modules do call plain gl*; those
+// bind to the library the context backend loaded with RTLD_GLOBAL.
 #pragma once
 
 #define GL_GLEXT_PROTOTYPES 1

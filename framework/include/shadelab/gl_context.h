@@ -4,7 +4,8 @@
 //   egl    - EGL on the surfaceless platform (EGL_PLATFORM_SURFACELESS_MESA)
 // Chosen with SHADELAB_GL=osmesa|egl (default: osmesa, falling back to egl when
 // libOSMesa is missing). One process uses one backend: both libraries export gl*
-// symbols and a module's calls bind to the first one loaded (DESIGN.md §3.2).
+// symbols and a module's calls bind to the first one loaded
+// (docs/architecture.md §1, §2).
 #pragma once
 
 #include "shadelab/gl_api.h"

@@ -1,6 +1,6 @@
 // Framework internals: students need not read this.
 // The scene model: what one JSON scene file describes. Every field has the GL 2.1
-// default (shared/reference/gl-numerics.md §1.6) so a scene file may omit it.
+// default (docs/gl-numerics.md §1.6) so a scene file may omit it.
 #pragma once
 
 #include "shadelab/api/ex01_color.h"

@@ -1,5 +1,5 @@
 // Materials, lights and the light model as OpenGL 2.1 defines them, with GL's
-// defaults (shared/reference/gl-numerics.md §1.6). Students may read this.
+// defaults (docs/gl-numerics.md §1.6). Students may read this.
 #pragma once
 
 #include "shadelab/api/types.h"
