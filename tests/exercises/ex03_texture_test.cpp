@@ -12,7 +12,7 @@
 // is missing).
 //
 // Where GL 2.1, Mesa and the contract disagree, the test says which behaviour
-// it checks: always the contract's (shared/reference/gl-numerics.md §3 has the
+// it checks: always the contract's (docs/gl-numerics.md §3 has the
 // measured Mesa behaviour).
 //
 // Tolerances. Texel values are in [0,1]:
@@ -197,7 +197,7 @@ NamedTexture randomTexture(int w, int h) {
                      [&](int, int) { return Color4(byte(), byte(), byte(), byte()); });
 }
 
-// The measured row of gl-numerics §3.2: r = (0, 85, 170, 255) / 255, along s
+// The measured row of docs/gl-numerics.md §3.2: r = (0, 85, 170, 255) / 255, along s
 // (4x1) or along t (1x4); g, b, a constant.
 constexpr int kRowBytes[4] = {0, 85, 170, 255};
 Color4 rowTexel(int k) { return Color4(static_cast<float>(kRowBytes[k]) / 255.0f, 0.5f, 0.25f, 1.0f); }
@@ -355,7 +355,7 @@ EX03_TEST(EX3_1_wrapIndex, SizeOne) {
 
 // ---- EX3.2 sampleNearest ------------------------------------------------------------
 
-// gl-numerics §3.2, "measured NEAREST on a 4-texel row (0, 85, 170, 255)", row
+// docs/gl-numerics.md §3.2, "NEAREST on a 4-texel row r = (0, 85, 170, 255)", row
 // by row; -1 is the border color. The CLAMP column is GL's CLAMP_TO_EDGE
 // (the contract's ClampToEdge). Two MIRRORED_REPEAT cells differ from the
 // table, marked below: the contract mirrors the texel *index* (m = i mod 2N;
@@ -1241,7 +1241,7 @@ EX03_TEST(EX3_8_scaleImage, SameSizeIsTheIdentity) {
 
 // Real GLU, through a GL context of the process's backend (GLU reads the pixel
 // store modes with glGetIntegerv; its gl* bind to the library the backend
-// loaded RTLD_GLOBAL, DESIGN.md §3.2).
+// loaded RTLD_GLOBAL, docs/architecture.md §2).
 using GluScaleImage = GLint (*)(GLenum format, GLsizei w_in, GLsizei h_in, GLenum type_in, const void* data_in,
                                 GLsizei w_out, GLsizei h_out, GLenum type_out, void* data_out);
 struct Glu {
