@@ -186,11 +186,15 @@ EX01_TEST(EX1_5_floatToUnorm8, NaNGivesZero) {
 // beyond, against the independent rule.
 EX01_TEST(EX1_5_floatToUnorm8, Sweep) {
   const std::uint32_t one = std::bit_cast<std::uint32_t>(1.0f);
+  // All calls at once (unit::callMany: one round trip through the proxy).
+  std::vector<std::tuple<float>> calls;
+  for (std::uint32_t bits = 0; bits <= one + 4099u * 64u; bits += 4099u) calls.emplace_back(std::bit_cast<float>(bits));
+  const std::vector<std::uint8_t> results = unit::callMany(ex01.floatToUnorm8, calls);
   int failures = 0;
-  for (std::uint32_t bits = 0; bits <= one + 4099u * 64u && failures < 20; bits += 4099u) {
-    const float c = std::bit_cast<float>(bits);
+  for (std::size_t k = 0; k < calls.size() && failures < 20; ++k) {
+    const float c = std::get<0>(calls[k]);
     const Unorm8Expectation e = expectedUnorm8(c);
-    const int got = ex01.floatToUnorm8(c);
+    const int got = results[k];
     if (got < e.low || got > e.high) {
       ++failures;
       ADD_FAILURE() << "floatToUnorm8(" << str(c) << ") returned " << got << ", expected " << expectedText(e);

@@ -325,10 +325,19 @@ EX03_TEST(EX3_1_wrapIndex, HandPickedSize4) {
 EX03_TEST(EX3_1_wrapIndex, EveryModeOverFivePeriods) {
   for (int size : {1, 2, 3, 4, 5, 7, 8, 64, 16384}) {
     for (WrapMode mode : kAllWraps) {
+      // All calls at once (unit::callMany: one round trip through the proxy).
+      std::vector<std::tuple<long long, int, WrapMode>> calls;
+      for (long long i = -2LL * size - 1; i <= 3LL * size; ++i) calls.emplace_back(i, size, mode);
+      const std::vector<int> got = unit::callMany(ex03.wrapIndex, calls);
       int failures = 0;
-      for (long long i = -2LL * size - 1; i <= 3LL * size && failures < 5; ++i)
-        if (!checkWrap(ex03, i, size, mode, expectedWrap(i, size, mode), "i from -2 size - 1 to 3 size"))
-          ++failures;
+      for (std::size_t k = 0; k < calls.size() && failures < 5; ++k) {
+        const long long i = std::get<0>(calls[k]);
+        const int expected = expectedWrap(i, size, mode);
+        EXPECT_EQ(got[k], expected) << "wrapIndex(i = " << i << ", size = " << size << ", " << str(mode)
+                                    << ") returned " << got[k] << ", expected " << expected
+                                    << " [i from -2 size - 1 to 3 size]";
+        if (got[k] != expected) ++failures;
+      }
     }
   }
 }

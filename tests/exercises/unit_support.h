@@ -17,6 +17,8 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include "shadelab/implementation.h"
 #include "shadelab/module/remote.h"
@@ -91,6 +93,21 @@ void runGuarded(const char* tag, const Table* Loaded::*table, Body body) {
   } catch (...) {
     ADD_FAILURE() << tag << " threw an exception that is not a std::exception";
   }
+}
+
+// Calls f once per argument list, in order, and returns the results: in
+// process a plain loop; through the proxy one round trip for all of them
+// (a sweep of 300,000 calls would otherwise wait on 600,000 wake-ups).
+// Exceptions are those of the loop: the first call that throws ends it.
+template <typename R, typename... A>
+std::vector<R> callMany(R (*f)(A...), const std::vector<std::tuple<std::remove_cvref_t<A>...>>& calls) {
+  using Batched = std::vector<R> (*)(const std::vector<std::tuple<std::remove_cvref_t<A>...>>&);
+  if (void* many = shadelab::remote::batchedEntry(reinterpret_cast<const void*>(f)))
+    return reinterpret_cast<Batched>(many)(calls);
+  std::vector<R> results;
+  results.reserve(calls.size());
+  for (const auto& c : calls) results.push_back(std::apply(f, c));
+  return results;
 }
 
 }  // namespace unit

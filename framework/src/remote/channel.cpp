@@ -35,17 +35,25 @@ void futexWake(std::atomic<std::uint32_t>& word) {
   syscall(SYS_futex, reinterpret_cast<std::uint32_t*>(&word), FUTEX_WAKE, 1, nullptr, nullptr, 0);
 }
 
-// Waits until the state is `want`: spins for `spin` (the answer to a quick
-// call comes back within microseconds), then sleeps in 2 ms steps, asking
-// `alive` every 20 ms. Closed when `alive` says no, TimedOut at the deadline.
-FrameStatus waitFor(std::atomic<std::uint32_t>& state, std::uint32_t want, std::chrono::microseconds spin,
+// Waits until the state is `want`: spins for up to `spin` (the answer to a
+// quick call comes back within microseconds), then sleeps in 2 ms steps,
+// asking `alive` every 20 ms. Closed when `alive` says no, TimedOut at the
+// deadline. The spin adapts: it grows while answers arrive within it and
+// shrinks when they do not (on a loaded machine the other side is often not
+// running, and spinning would only take its CPU).
+FrameStatus waitFor(std::atomic<std::uint32_t>& state, std::uint32_t want, std::chrono::microseconds& spin,
                     std::optional<Clock::time_point> deadline, const std::function<bool()>& alive) {
+  constexpr auto kMaxSpin = std::chrono::microseconds(200);
   const auto start = Clock::now();
   for (unsigned i = 0;; ++i) {
-    if (state.load(std::memory_order_acquire) == want) return FrameStatus::Ok;
+    if (state.load(std::memory_order_acquire) == want) {
+      spin = std::min(kMaxSpin, spin * 2 + std::chrono::microseconds(2));
+      return FrameStatus::Ok;
+    }
     __builtin_ia32_pause();
     if (i % 64 == 0 && Clock::now() - start > spin) break;
   }
+  spin /= 4;
   auto next_check = Clock::now();
   for (;;) {
     const std::uint32_t seen = state.load(std::memory_order_acquire);
@@ -90,7 +98,7 @@ SharedChannel SharedChannel::attach(int fd) {
 
 SharedChannel::SharedChannel(SharedChannel&& other) noexcept
     : fd_(std::exchange(other.fd_, -1)), map_(std::exchange(other.map_, nullptr)),
-      capacity_(std::exchange(other.capacity_, 0)) {}
+      capacity_(std::exchange(other.capacity_, 0)), spin_(other.spin_) {}
 
 SharedChannel& SharedChannel::operator=(SharedChannel&& other) noexcept {
   if (this != &other) {
@@ -98,6 +106,7 @@ SharedChannel& SharedChannel::operator=(SharedChannel&& other) noexcept {
     fd_ = std::exchange(other.fd_, -1);
     map_ = std::exchange(other.map_, nullptr);
     capacity_ = std::exchange(other.capacity_, 0);
+    spin_ = other.spin_;
   }
   return *this;
 }
@@ -122,7 +131,7 @@ bool SharedChannel::sendCall(const std::string& body) {
 
 FrameStatus SharedChannel::awaitReply(std::string& body, Clock::time_point deadline,
                                       const std::function<bool()>& alive) {
-  const FrameStatus s = waitFor(header(map_).state, kReply, std::chrono::microseconds(200), deadline, alive);
+  const FrameStatus s = waitFor(header(map_).state, kReply, spin_, deadline, alive);
   if (s != FrameStatus::Ok) return s;
   // Read once, check, copy: the other side may still be writing.
   const std::uint32_t length = header(map_).length.load(std::memory_order_relaxed);
@@ -133,7 +142,7 @@ FrameStatus SharedChannel::awaitReply(std::string& body, Clock::time_point deadl
 }
 
 FrameStatus SharedChannel::awaitCall(std::string& body, const std::function<bool()>& alive) {
-  const FrameStatus s = waitFor(header(map_).state, kCall, std::chrono::microseconds(200), std::nullopt, alive);
+  const FrameStatus s = waitFor(header(map_).state, kCall, spin_, std::nullopt, alive);
   if (s != FrameStatus::Ok) return s;
   const std::uint32_t length = header(map_).length.load(std::memory_order_relaxed);
   if (length > capacity_) return FrameStatus::TooLong;

@@ -1,7 +1,7 @@
 // Framework internals: students need not read this.
 // The call channel of shadelab/module/remote.h: one message at a time in a
-// shared memory region, the waiting side spinning briefly, then sleeping on a
-// futex. A socket round trip costs 15-25 us on the 2-core VMs this runs on
+// shared memory region, the waiting side spinning briefly (adaptively), then
+// sleeping on a futex. A socket round trip costs 15-25 us on the 2-core VMs this runs on
 // (two wake-ups), and some unit tests make 300,000 calls; here a call that is
 // answered within the spin costs well under a microsecond of waiting.
 //
@@ -49,6 +49,7 @@ class SharedChannel {
   int fd_ = -1;
   void* map_ = nullptr;
   std::size_t capacity_ = 0;
+  std::chrono::microseconds spin_{50};  // how long a wait spins before it sleeps (adapts)
 };
 
 }  // namespace shadelab::remote::detail

@@ -17,6 +17,7 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <map>
 #include <optional>
 
 namespace shadelab::remote {
@@ -245,11 +246,59 @@ struct Proxy<Exercise, Index, R (*)(A...), T> {
       }
     }
   }
+
+  // Many calls in one round trip (unit::callMany): the results in order, or
+  // the first call's exception, as a loop of calls would end.
+  using Arguments = std::tuple<std::remove_cvref_t<A>...>;
+  static std::vector<R> many(const std::vector<Arguments>& calls) {
+    std::vector<R> results;
+    results.reserve(calls.size());
+    constexpr std::size_t kChunk = 1 << 16;
+    for (std::size_t first = 0; first < calls.size(); first += kChunk) {
+      const std::size_t n = std::min(kChunk, calls.size() - first);
+      wire::Writer w;
+      wire::put(w, Exercise);
+      wire::put(w, static_cast<std::uint8_t>(Index | detail::kManyCalls));
+      wire::put(w, static_cast<std::uint64_t>(n));
+      for (std::size_t i = first; i < first + n; ++i)
+        std::apply([&](const auto&... a) { (wire::put(w, a), ...); }, calls[i]);
+      const std::string reply = connection().call(w.str());
+      try {
+        wire::Reader r(reply.data(), reply.size());
+        for (std::size_t i = 0; i < n; ++i) wire::get(r, results.emplace_back());
+        r.expectEnd();
+      } catch (const wire::DecodeError& e) {
+        connection().fail(Why::Malformed, std::string("the student's code sent a malformed reply: ") + e.what());
+      }
+    }
+    return results;
+  }
 };
 
+// proxy entry -> its batched form (Proxy::many), for unit::callMany.
+std::map<const void*, void*>& batchedEntries() {
+  static std::map<const void*, void*> entries;
+  return entries;
+}
+
+template <typename P, Track T, typename F>
+void registerBatched() {
+  if constexpr (T == Track::Math) {
+    constexpr bool has_out_parameter = []<typename R, typename... A>(R (*)(A...)) {
+      return (detail::kIsOutParameter<A> || ...) || std::is_void_v<R>;
+    }(F{});
+    if constexpr (!has_out_parameter)
+      batchedEntries()[reinterpret_cast<const void*>(&P::call)] = reinterpret_cast<void*>(&P::many);
+  }
+}
+
 #define SHADELAB_PROXY_INDEX(tag, name, track) name,
-#define SHADELAB_PROXY_ENTRY(tag, name, track) \
-  t.name = &Proxy<kExercise, static_cast<std::uint8_t>(Index::name), decltype(&api::name), Track::track>::call;
+#define SHADELAB_PROXY_ENTRY(tag, name, track)                                                             \
+  {                                                                                                        \
+    using P = Proxy<kExercise, static_cast<std::uint8_t>(Index::name), decltype(&api::name), Track::track>; \
+    t.name = &P::call;                                                                                     \
+    registerBatched<P, Track::track, decltype(&api::name)>();                                             \
+  }
 #define SHADELAB_PROXY_FILL(number, ns, Table, FUNCTIONS) \
   void fill(Table& t) {                                   \
     constexpr std::uint8_t kExercise = number;            \
@@ -284,6 +333,12 @@ bool configureServerFromEnvironment() {
 }
 
 void enterGroup(const std::string& group) { connection().enterGroup(group); }
+
+void* batchedEntry(const void* entry) {
+  proxyTables();  // fills the map
+  const auto it = batchedEntries().find(entry);
+  return it == batchedEntries().end() ? nullptr : it->second;
+}
 
 const ProxyTables& proxyTables() {
   static const ProxyTables tables = [] {

@@ -36,12 +36,16 @@ void putBack(wire::Writer& out, const V& value) {
   if constexpr (kIsOutParameter<A>) wire::put(out, value);
 }
 
-// The server: decode the arguments, call, encode the result and the out parameters.
+// The function-index bit of a batch: many calls of one function in one
+// message (u64 count, then each call's arguments; the reply: each result).
+constexpr std::uint8_t kManyCalls = 0x80;
+
+// The server: decode one call's arguments, call, encode the result and the
+// out parameters.
 template <typename R, typename... A>
-void invoke(R (*f)(A...), wire::Reader& in, wire::Writer& out) {
+void invokeOne(R (*f)(A...), wire::Reader& in, wire::Writer& out) {
   std::tuple<std::remove_cvref_t<A>...> args;
   std::apply([&](auto&... a) { (wire::get(in, a), ...); }, args);
-  in.expectEnd();
   if constexpr (std::is_void_v<R>) {
     std::apply(f, args);
   } else {
@@ -50,6 +54,15 @@ void invoke(R (*f)(A...), wire::Reader& in, wire::Writer& out) {
   [&]<std::size_t... I>(std::index_sequence<I...>) {
     (putBack<A>(out, std::get<I>(args)), ...);
   }(std::index_sequence_for<A...>{});
+}
+
+template <typename R, typename... A>
+void invoke(R (*f)(A...), wire::Reader& in, wire::Writer& out, bool many) {
+  std::uint64_t calls = 1;
+  if (many) wire::get(in, calls);
+  if (calls > in.left() + 1) throw wire::DecodeError("more calls than the message holds");
+  for (std::uint64_t i = 0; i < calls; ++i) invokeOne(f, in, out);
+  in.expectEnd();
 }
 
 }  // namespace shadelab::remote::detail

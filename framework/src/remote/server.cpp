@@ -17,14 +17,14 @@ namespace shadelab::remote {
 namespace {
 
 using detail::Track;
-using Handler = std::function<void(wire::Reader&, wire::Writer&)>;
+using Handler = std::function<void(wire::Reader&, wire::Writer&, bool many)>;
 
 template <Track T, typename F>
 Handler handler(F f) {
   if constexpr (T == Track::Math) {
-    return [f](wire::Reader& in, wire::Writer& out) { detail::invoke(f, in, out); };
+    return [f](wire::Reader& in, wire::Writer& out, bool many) { detail::invoke(f, in, out, many); };
   } else {
-    return [](wire::Reader&, wire::Writer&) {
+    return [](wire::Reader&, wire::Writer&, bool) {
       throw std::logic_error("GL-track functions are graded by scenes, not called through the unit-test proxy");
     };
   }
@@ -71,12 +71,14 @@ int serveCalls(const Implementation& impl, int socket, int channel_fd) {
     std::string answer;
     try {
       if (call.size() < 2) throw std::invalid_argument("a call without a function");
-      const auto exercise = static_cast<std::uint8_t>(call[0]), index = static_cast<std::uint8_t>(call[1]);
+      const auto exercise = static_cast<std::uint8_t>(call[0]);
+      const bool many = (static_cast<std::uint8_t>(call[1]) & detail::kManyCalls) != 0;
+      const auto index = static_cast<std::uint8_t>(call[1] & ~detail::kManyCalls);
       if (exercise >= handlers.size() || index >= handlers[exercise].size())
         throw std::invalid_argument("no such function");
       wire::Reader args(call.data() + 2, call.size() - 2);
       wire::Writer result;
-      handlers[exercise][index](args, result);
+      handlers[exercise][index](args, result, many);
       answer = reply(ReplyKind::Value, result.str());
     } catch (const NotImplemented& e) {
       answer = reply(ReplyKind::NotImplemented, text(e.function()));

@@ -65,6 +65,12 @@ struct ProxyTables {
 // entries throw (they are graded by scenes, in the scene sandbox).
 const ProxyTables& proxyTables();
 
+// For a proxy entry f (R(*)(A...), math track, no out parameter): its batched
+// form, std::vector<R>(*)(const std::vector<std::tuple<A...>>&), which makes
+// every call in one round trip; null for anything else (a module's own entry).
+// tests/exercises/unit_support.h's callMany is the typed way to use it.
+void* batchedEntry(const void* entry);
+
 // The server side: says "ready" on `socket`, then answers the calls that
 // arrive in the shared channel (`channel`, a memfd) with `impl`'s functions
 // until the client closes the socket. Returns the process exit code.
