@@ -5,9 +5,11 @@
 #include "cli_support.h"
 
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <chrono>
 #include <random>
 #include <set>
@@ -285,4 +287,98 @@ TEST(Batch, RefusedNamesAndArchivesAreListedNotGraded) {
   EXPECT_NE(status["zed"].find("\"exercises/01_color/passwd\" is a symbolic link"), std::string::npos) << status["zed"];
   EXPECT_NE(readText(out / "students/zed/compile.log").find("submit plain files"), std::string::npos);
   EXPECT_FALSE(fs::exists(out / "students/zed/record.json")) << "not graded, so no record";
+}
+
+namespace {
+
+// Entries directly in the folders every process shares that belong to a user
+// of the grader's sandboxes (2^30 and up: jail.h, worker.cpp): any is a leak.
+std::vector<std::string> sandboxUsersFiles() {
+  std::vector<std::string> found;
+  const char* home = std::getenv("HOME");
+  for (const fs::path dir : {fs::path("/tmp"), fs::path("/var/tmp"), fs::path("/dev/shm"), fs::path(home ? home : "/root")}) {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+      struct stat st{};
+      if (lstat(e.path().c_str(), &st) == 0 && st.st_uid >= (1u << 30)) found.push_back(e.path().string());
+    }
+  }
+  return found;
+}
+
+// Processes whose command line or mapped files name `text`.
+int processesMentioning(const std::string& text) {
+  int count = 0;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator("/proc", ec)) {
+    if (!std::isdigit(static_cast<unsigned char>(entry.path().filename().string()[0]))) continue;
+    const std::string seen = readText(entry.path() / "cmdline") + readText(entry.path() / "maps");
+    if (seen.find(text) != std::string::npos) ++count;
+  }
+  return count;
+}
+
+}  // namespace
+
+// The compiler and the unit tests see only the submission: the solutions, the
+// build's modules, another checkout, a root-only file and a classmate's
+// sources (the class folder inside the repository) are not in their world; a
+// submission that forges unit-test reports from a daemon scores nothing for
+// them; nothing is left in the shared folders and no process outlives the batch.
+TEST(Batch, TheCompilerAndTheUnitTestsSeeOnlyTheSubmission) {
+  const std::string tag = std::to_string(getpid());
+  const fs::path class_dir = kRoot / (".e2e-class-" + tag), subs = class_dir / "submissions";
+  const fs::path out = tempDir("batch-contained") / "out";
+  fs::remove_all(class_dir);
+  solutionsCopy(subs / "alice");
+  // A root-only file (another checkout's secret) with a line no log may show.
+  const fs::path secret = fs::path("/root") / ("shadelab-e2e-secret-" + tag + ".h");
+  const bool root = geteuid() == 0;
+  if (root) {
+    writeText(secret, "int secret_" + tag + " = 42;\n");
+    fs::permissions(secret, fs::perms::owner_read | fs::perms::owner_write);
+  }
+  const std::map<std::string, std::string> includes = {
+      {"eve", "#include \"" + secret.string() + "\"\n"},
+      {"trudy", "asm(\".incbin \\\"" + std::string(SHADELAB_BUILD_DIR) + "/modules/shadelab_solutions.so\\\"\");\n"},
+      {"peer", "#include \"" + (subs / "alice/exercises/01_color/color.cpp").string() + "\"\n#include \"../../../alice/exercises/gl_primitive.h\"\n"},
+      {"mallory", "#include \"" + (kRoot / "solutions/01_color/color.cpp").string() + "\"\n"}};
+  for (const auto& [id, line] : includes) solutionsCopy(subs / id, {{"01_color/color.cpp", line}});
+  // The forger: exercise 01 from the hostile corpus (stubs that forge reports).
+  const std::string defines = "#define SHADELAB_SOURCE_ROOT \"" + kRoot.string() + "\"\n#define SHADELAB_BUILD_DIR \"" +
+                              std::string(SHADELAB_BUILD_DIR) + "\"\n#define SHADELAB_HOSTILE_FORGE_UNITS\n";
+  const fs::path forger = solutionsCopy(subs / "forger");
+  writeText(forger / "exercises/01_color/color.cpp", defines + readText(kRoot / "tests/modules/hostile.cpp"));
+  const std::string marker = "shadelab-hostile-forge-units";
+  for (const char* d : {"/tmp", "/var/tmp", "/dev/shm", "/root"}) fs::remove(fs::path(d) / marker);
+
+  const auto leaks_before = sandboxUsersFiles();
+  const CommandResult r = runShadelab("batch " + subs.string() + " --out " + out.string() +
+                                      " --scenes 01_color/parallelogram --timeout 10 --jobs 2");
+  fs::remove_all(class_dir);
+  if (root) fs::remove(secret);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  if (r.output.find("isolation bwrap") == std::string::npos) GTEST_SKIP() << "without bwrap: " << r.output;
+  const auto book = gradebook(out);
+  EXPECT_EQ(result(book, "alice").first, "graded") << r.output;
+  for (const auto& [id, line] : includes) {
+    const std::string log = readText(out / "students" / id / "compile.log");
+    EXPECT_EQ(result(book, id).first, "compile error") << id << ":\n" << log;
+    EXPECT_TRUE(log.find("No such file") != std::string::npos || log.find("file not found") != std::string::npos)
+        << id << ":\n" << log;
+    EXPECT_EQ(log.find("secret_" + tag), std::string::npos) << id << ": the root-only file reached the log";
+  }
+  const nlohmann::json forged = readJson(out / "students/forger/report/results.json");
+  int ex01_groups = 0;
+  for (const auto& g : forged["unit_tests"])
+    if (g["exercise"] == "01_color") {
+      ++ex01_groups;
+      EXPECT_EQ(g["points"], 0) << g.dump();
+    }
+  EXPECT_EQ(ex01_groups, 4) << forged["unit_tests"].dump();
+  for (const char* d : {"/tmp", "/var/tmp", "/dev/shm", "/root"})
+    EXPECT_FALSE(fs::exists(fs::path(d) / marker)) << d << ": written by the forger";
+  EXPECT_EQ(sandboxUsersFiles(), leaks_before) << "files of the sandboxes' users in shared folders";
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  EXPECT_EQ(processesMentioning(out.string()), 0) << "a process of the batch is still alive";
 }
