@@ -29,6 +29,7 @@ add_library(shadelab_framework STATIC
   src/texture_setup.cpp
   src/render.cpp
   src/implementation.cpp
+  src/call_recorder.cpp
   src/remote/framing.cpp
   src/remote/channel.cpp
   src/remote/client.cpp

@@ -61,5 +61,5 @@ add_dependencies(shadelab shadelab_unit_server)
 # The implementation modules must exist before the CLI is useful.
 add_dependencies(shadelab shadelab_exercises)
 if(TARGET shadelab_solutions)
-  add_dependencies(shadelab shadelab_solutions)
+  add_dependencies(shadelab shadelab_solutions shadelab_solutions_traced)
 endif()

@@ -5,6 +5,16 @@ set(SHADELAB_SOLUTION_SOURCES
   03_texture/texture.cpp)
 shadelab_add_implementation(shadelab_solutions ${SHADELAB_SOLUTION_SOURCES})
 
+# The same, traced: every declared function it enters is recorded, so that
+# `refs update` can write what each scene calls, helpers included
+# (framework/module/call_trace_entry.cpp). Used for the references only.
+shadelab_add_implementation(shadelab_solutions_traced ${SHADELAB_SOLUTION_SOURCES}
+  "${PROJECT_SOURCE_DIR}/framework/module/call_trace_entry.cpp")
+target_compile_options(shadelab_solutions_traced PRIVATE -finstrument-functions
+  "-finstrument-functions-exclude-file-list=/usr/include,${PROJECT_SOURCE_DIR}/framework/include,call_trace_entry.cpp")
+# Its hooks, not glibc's no-op ones of the same name, must receive its calls.
+target_link_options(shadelab_solutions_traced PRIVATE -Wl,-Bsymbolic-functions)
+
 # One module per known mistake: the reference with that one bug (mistakes.h).
 # The names come from mistakes.json, the catalogue the grader reads, so the two
 # cannot drift apart; the e2e test checks that mistakes.h's list matches it.

@@ -120,6 +120,11 @@ shadelab_add_test(grader_tests
   grader/compare_test.cpp
   LABELS grader
   LIBS shadelab::grader)
+# Every declared exercise function has its contract, stub, solution, unit tests and a scene.
+shadelab_add_test(declarations_tests
+  grader/declarations_test.cpp
+  LABELS grader
+  LIBS shadelab::grader)
 # Submissions: archives and folders unpacked within bounds, ids, the gradebook's CSV.
 shadelab_add_test(submission_tests
   grader/archive_test.cpp

@@ -22,9 +22,9 @@ std::unique_ptr<Implementation> Implementation::load(const std::filesystem::path
   if (abi == nullptr || abi() != SHADELAB_MODULE_ABI)
     throw ImplementationError(module.string() +
                               ": built against other shadelab headers; rebuild it (cmake --build build)");
-  impl->ex01_ = impl->table<Ex01Table>("shadelab_ex01_table");
-  impl->ex02_ = impl->table<Ex02Table>("shadelab_ex02_table");
-  impl->ex03_ = impl->table<Ex03Table>("shadelab_ex03_table");
+#define SHADELAB_LOAD_TABLE(number, ns, Table, FUNCTIONS) impl->ns##_ = impl->table<Table>("shadelab_" #ns "_table");
+  SHADELAB_EXERCISES(SHADELAB_LOAD_TABLE)
+#undef SHADELAB_LOAD_TABLE
   return impl;
 }
 

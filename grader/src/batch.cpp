@@ -71,9 +71,19 @@ struct Record {
   nlohmann::json toJson() const {
     nlohmann::json e = nlohmann::json::object();
     for (const auto& [name, pm] : exercises) e[name] = {{"points", pm.first}, {"max_points", pm.second}};
-    return {{"id", id}, {"hash", hash}, {"grader_version", version}, {"status", status},
-            {"points", points}, {"max_points", max_points}, {"exercises", e},
-            {"build_seconds", build_seconds}, {"grade_seconds", grade_seconds}};
+    nlohmann::json j = {{"id", id}, {"hash", hash}, {"grader_version", version}, {"status", status},
+                        {"points", points}, {"max_points", max_points}, {"exercises", e},
+                        {"build_seconds", build_seconds}, {"grade_seconds", grade_seconds}};
+    j["record_hash"] = sealOf(j);
+    return j;
+  }
+  // A checksum over everything the record claims (points included, not only
+  // the sources' hash): a record changed by anything but the grader is not
+  // trusted, it is graded again. Not a signature: what keeps student code
+  // from writing records at all is that --out is not in its sandbox.
+  static std::string sealOf(nlohmann::json j) {
+    j.erase("record_hash");
+    return detail::textHash(j.dump());
   }
 };
 
@@ -83,7 +93,9 @@ std::optional<Record> readRecord(const fs::path& file) {
   std::ifstream in(file);
   if (!in) return std::nullopt;
   try {
-    return Record::fromJson(nlohmann::json::parse(in));
+    const nlohmann::json j = nlohmann::json::parse(in);
+    if (!j.is_object() || j.value("record_hash", "") != Record::sealOf(j)) return std::nullopt;  // altered
+    return Record::fromJson(j);
   } catch (const nlohmann::json::exception&) {
     return std::nullopt;  // a record cut short cannot exist (atomic writes); treat an odd one as absent
   }

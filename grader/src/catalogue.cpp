@@ -1,9 +1,12 @@
 #include "shadelab/grader/catalogue.h"
 
+#include "shadelab/image.h"
+
 #include <fnmatch.h>
 
 #include <algorithm>
 #include <set>
+#include <system_error>
 
 namespace shadelab::grader {
 
@@ -51,68 +54,28 @@ std::vector<SceneEntry> filterScenes(const std::vector<SceneEntry>& entries,
   return kept;
 }
 
-std::vector<std::string> requiredFunctions(const Scene& scene) {
+std::string joinCalls(const std::vector<std::string>& calls) {
+  std::string text;
+  for (const auto& c : calls) text += (text.empty() ? "" : "; ") + c;
+  return text;
+}
+
+std::vector<std::string> referenceCalls(const SceneEntry& entry) {
   std::vector<std::string> calls;
-  auto need = [&](const std::string& f) {
-    if (std::find(calls.begin(), calls.end(), f) == calls.end()) calls.push_back(f);
-  };
-  const bool flat = scene.shade_model == ex01::ShadeModel::Flat;
-  if (scene.pipeline == Pipeline::Gl && flat) need("EX1.4 setShadeModel");
-  const bool gl = scene.pipeline == Pipeline::Gl;
-  bool textured = false;
-  for (const auto& o : scene.objects) {
-    if (!o.texture) continue;
-    textured = true;
-    if (o.texture->rescale_to_power_of_two) {
-      need("EX3.7 nearestPowerOfTwo");
-      need("EX3.8 scaleImage");
-    }
-    if (o.texture->mipmaps) need("EX3.4 halveTexture");
-    if (o.sphere_mapping) need("EX3.9 sphereMapping");
-    if (gl) {
-      for (const char* f : {"EX3.12 createTexture", "EX3.13 setTextureEnvironment", "EX3.14 drawTexturedMesh"}) need(f);
-    } else {
-      for (const char* f : {"EX3.5 levelOfDetail", "EX3.6 sampleTexture", "EX3.10 textureEnvironment"}) need(f);
-    }
-  }
-  if (scene.background_cube_map) need(gl ? "EX3.15 createCubeMap" : "EX3.11 cubeMapFace");
-  if (scene.lighting) {
-    for (const auto& o : scene.objects) {
-      if (o.normals == NormalSource::Face) need("EX2.8 faceNormal");
-      if (o.normals == NormalSource::Smooth) need("EX2.9 smoothNormals");
-    }
-    if (scene.pipeline == Pipeline::Gl) {
-      for (const char* f : {"EX2.11 enableLighting", "EX2.12 setLightModel", "EX2.13 setLight", "EX2.14 setMaterial"})
-        need(f);
-      if (std::any_of(scene.objects.begin(), scene.objects.end(), [](const Object& o) { return !o.texture; }))
-        need("EX2.15 drawLitMesh");
-    } else {
-      need("EX2.10 normalMatrix");
-      need("EX2.7 shade");
-      // shade() is built from the term functions; a scene exercises the ones its lights use.
-      need("EX2.2 lambert");
-      need(scene.specular_model == ex02::SpecularModel::Blinn ? "EX2.4 blinnSpecular" : "EX2.3 phongSpecular");
-      if (scene.specular_model == ex02::SpecularModel::Phong) need("EX2.1 reflect");
-      for (const auto& l : scene.lights)
-        if (l.position.w != 0) {
-          need("EX2.5 distanceAttenuation");
-          if (l.spot_cutoff != 180) need("EX2.6 spotlightFactor");
-        }
-    }
+  std::error_code error;
+  if (!fs::is_regular_file(entry.reference, error)) return calls;
+  ImageMetadata metadata;
+  try {
+    metadata = readImageMetadata(entry.reference);
+  } catch (const std::exception&) {
     return calls;
   }
-  if (scene.pipeline == Pipeline::Gl) {
-    for (const auto& o : scene.objects)
-      if (!o.texture) switch (o.draw) {
-        case GlDraw::Parallelogram: need("EX1.1 drawParallelogram"); break;
-        case GlDraw::ColoredMesh3f: need("EX1.2 drawColoredMesh3f"); break;
-        case GlDraw::ColoredMesh3ub:
-          need("EX1.3 drawColoredMesh3ub");
-          need("EX1.5 floatToUnorm8");
-          break;
-      }
-  } else if (scene.pipeline == Pipeline::Phong && !textured) {
-    need(flat ? "EX1.7 provokingVertex" : "EX1.8 interpolateSmooth");
+  const auto it = metadata.find(kCallsMetadataKey);
+  if (it == metadata.end()) return calls;
+  for (std::size_t start = 0; start < it->second.size();) {
+    const std::size_t end = std::min(it->second.find("; ", start), it->second.size());
+    calls.push_back(it->second.substr(start, end - start));
+    start = end + 2;
   }
   return calls;
 }

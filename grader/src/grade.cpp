@@ -155,7 +155,9 @@ GradeRun grade(const GradeOptions& options) {
     SceneGrade g;
     g.entry = entries[i];
     g.title = scene.title;
-    g.functions = requiredFunctions(scene);
+    // What this run called; a run that stopped early (not implemented, a
+    // crash) called only part of it: what the solutions' run called instead.
+    g.functions = r.outcome == Outcome::Rendered ? r.called : referenceCalls(g.entry);
     g.max_points = scene.grading.points;
     g.tolerance = scene.grading.tolerance;
     g.render_ms = r.render.milliseconds;

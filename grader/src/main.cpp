@@ -65,7 +65,7 @@ int listCommand(const Common& c, bool json, bool held_out) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& e : discoverScenes(c.root, held_out)) {
     const Scene s = loadScene(e.file);
-    const auto functions = requiredFunctions(s);
+    const auto functions = referenceCalls(e);
     if (json) {
       out.push_back({{"id", e.id()}, {"exercise", e.exercise}, {"title", s.title}, {"points", s.grading.points},
                      {"visibility", e.visibility == Visibility::Public ? "public" : "hidden"},
@@ -73,7 +73,7 @@ int listCommand(const Common& c, bool json, bool held_out) {
                      {"functions", functions}, {"file", e.file.string()}});
     } else {
       std::cout << e.id() << (e.visibility == Visibility::Hidden ? " [held-out]" : "") << "  (" << s.grading.points
-                << " pt)  " << s.title << "\n    needs:";
+                << " pt)  " << s.title << "\n    calls:";
       for (const auto& f : functions) std::cout << " " << f << ";";
       std::cout << "\n";
     }
@@ -190,7 +190,7 @@ int main(int argc, char** argv) {
   app.footer("shadelab view [SCENE...]: the interactive viewer (docs/viewer.md)");
   Common common;
 
-  auto* list = app.add_subcommand("list", "exercises and scenes, their points and the functions each needs");
+  auto* list = app.add_subcommand("list", "exercises and scenes, their points and the functions each calls");
   bool list_json = false, list_held_out = false;
   list->add_flag("--json", list_json, "print JSON");
   list->add_flag("--held-out", list_held_out, "include held-out scenes (instructors)");

@@ -27,6 +27,8 @@ struct Job {
   ImageMetadata metadata;
 };
 
+bool isReference(const Job& job) { return job.file == job.entry->reference; }
+
 struct Selection {
   std::vector<SceneEntry> entries;
   std::vector<Scene> scenes;
@@ -65,12 +67,21 @@ std::size_t renderJobs(const std::vector<Job>& jobs, const WorkerOptions& worker
   return failures;
 }
 
+// The references are rendered by the traced solutions when they are built:
+// the same images, and every function each scene calls, helpers included.
+fs::path referenceModule(const RefsOptions& options) {
+  const fs::path traced = options.modules_dir / "shadelab_solutions_traced.so";
+  return fs::exists(traced) ? traced : options.workers.module;
+}
+
 std::vector<Job> referenceJobs(const Selection& s, const RefsOptions& options, bool include_terms, bool include_references) {
   std::vector<Job> jobs;
+  if (include_references)
+    for (std::size_t i = 0; i < s.entries.size(); ++i)
+      jobs.push_back({&s.entries[i], s.scenes[i], referenceModule(options), s.entries[i].reference, s.entries[i].id(),
+                      {{"shadelab:scene", s.entries[i].id()}}});
   for (std::size_t i = 0; i < s.entries.size(); ++i) {
     const SceneEntry& e = s.entries[i];
-    if (include_references)
-      jobs.push_back({&e, s.scenes[i], options.workers.module, e.reference, e.id(), {{"shadelab:scene", e.id()}}});
     if (include_terms && hasTermBreakdown(s.scenes[i]))
       for (Term t : kTerms)
         jobs.push_back({&e, isolateTerm(s.scenes[i], t), options.workers.module, termReference(e, t),
@@ -106,6 +117,11 @@ bool agrees(const Job& job, const WorkerResult& w, std::ostream& out) {
         << c.max_error << "/255, " << c.failing_pixels << " pixels over " << tolerance.channel_threshold << "/255)\n";
     return false;
   }
+  if (isReference(job) && (metadata.count(kCallsMetadataKey) ? metadata.at(kCallsMetadataKey) : "") != joinCalls(w.called)) {
+    out << job.label << ": FAIL: the solutions now call " << joinCalls(w.called) << ", the reference says "
+        << (metadata.count(kCallsMetadataKey) ? metadata.at(kCallsMetadataKey) : "nothing") << " (run `shadelab refs update`)\n";
+    return false;
+  }
   out << job.label << ": ok"
       << (same_renderer ? " (bit-exact)" : " (within the scene's tolerance: made by " + made_by + ")") << "\n";
   return true;
@@ -119,6 +135,8 @@ int updateReferences(const RefsOptions& options, std::ostream& out) {
   const auto write = [&](const Job& job, const WorkerResult& w) {
     ImageMetadata metadata = job.metadata;
     metadata[kRendererKey] = stamp(w.render.gl);
+    // What the solutions' render called: `list`, the report's "needs".
+    if (isReference(job)) metadata[kCallsMetadataKey] = joinCalls(w.called);
     fs::create_directories(job.file.parent_path());
     writeImage(job.file, w.render.image, PixelDepth::UInt8, metadata);
     out << job.label << ": wrote " << job.file.string() << "\n";

@@ -143,6 +143,12 @@ std::string contentHash(const fs::path& exercises, const std::vector<std::string
   return text;
 }
 
+std::string textHash(const std::string& text) {
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a(kFnvOffset, text.data(), text.size())));
+  return hex;
+}
+
 int shardOf(const std::string& id, int shards) {
   return int(fnv1a(kFnvOffset, id.data(), id.size()) % std::uint64_t(shards));
 }

@@ -40,4 +40,7 @@ std::string contentHash(const std::filesystem::path& exercises, const std::vecto
 // Stable across machines and runs: which shard (0-based) a student belongs to.
 int shardOf(const std::string& id, int shards);
 
+// FNV-1a (64 bits, 16 hex digits) of a text: the records' checksum.
+std::string textHash(const std::string& text);
+
 }  // namespace shadelab::grader::detail

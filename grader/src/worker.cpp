@@ -104,6 +104,8 @@ void encode(Writer& w, const WorkerResult& r) {
   w.pod(r.render.numeric);
   w.pod(r.render.image.width); w.pod(r.render.image.height);
   w.floats(r.render.image.pixels);
+  w.pod<std::uint64_t>(r.called.size());
+  for (const auto& c : r.called) w.str(c);
 }
 
 WorkerResult decode(Reader& in) {
@@ -123,6 +125,11 @@ WorkerResult decode(Reader& in) {
   if (r.render.image.width < 0 || r.render.image.height < 0 ||
       r.render.image.pixels.size() != std::size_t(r.render.image.width) * r.render.image.height * 4)
     throw std::runtime_error("truncated worker result");
+  const auto calls = in.pod<std::uint64_t>();
+  if (calls > 256) throw std::runtime_error("corrupt worker result");
+  const std::vector<std::string> declared = declaredFunctions();
+  for (auto n = calls; n > 0; --n)
+    if (std::string c = in.str(); std::find(declared.begin(), declared.end(), c) != declared.end()) r.called.push_back(c);
   return r;
 }
 
@@ -256,6 +263,7 @@ void limit(int resource, rlim_t soft, rlim_t hard) {
   std::atexit(onEarlyExit);
   try {
     auto impl = Implementation::load(options.module);
+    impl->recordCalls();
     try {
       r.render = renderScene(scene, *impl);
       r.outcome = Outcome::Rendered;
@@ -286,6 +294,7 @@ void limit(int resource, rlim_t soft, rlim_t hard) {
     r.outcome = Outcome::FrameworkError;
     r.message = e.what();
   }
+  r.called = Implementation::takeCalls();
   writeResult(r);
   std::fflush(nullptr);
   _exit(0);  // skip static destructors: they belong to the parent

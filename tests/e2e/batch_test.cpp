@@ -382,3 +382,23 @@ TEST(Batch, TheCompilerAndTheUnitTestsSeeOnlyTheSubmission) {
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   EXPECT_EQ(processesMentioning(out.string()), 0) << "a process of the batch is still alive";
 }
+
+// A record covers what it claims: one whose points were changed after it was
+// written is not believed; the re-run grades that submission again.
+TEST(Batch, AnAlteredRecordIsGradedAgain) {
+  const fs::path dir = tempDir("batch-altered"), subs = dir / "submissions", out = dir / "out";
+  ASSERT_EQ(run("cd " + kRoot.string() + " && mkdir -p " + (subs / "stub").string() + " && cp -r exercises " +
+                (subs / "stub").string()),
+            0);
+  const std::string args = " --no-unit-tests --scenes 01_color/parallelogram";
+  ASSERT_EQ(runShadelab("batch " + subs.string() + " --out " + out.string() + args).exit_code, 0);
+  ASSERT_EQ(result(gradebook(out), "stub").second, 0);
+  const fs::path record = out / "students/stub/record.json";
+  nlohmann::json j = readJson(record);
+  j["points"] = j["max_points"];
+  std::ofstream(record) << j.dump(2);
+  const CommandResult again = runShadelab("batch " + subs.string() + " --out " + out.string() + args);
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(again.output.find("unchanged since it was graded"), std::string::npos) << again.output;
+  EXPECT_EQ(result(gradebook(out), "stub").second, 0) << "the altered points never reach the gradebook";
+}

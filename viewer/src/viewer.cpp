@@ -103,6 +103,7 @@ struct Rendered {
   std::string renderer;
   std::vector<std::string> gl_errors;
   NumericIssues numeric;
+  std::vector<std::string> calls;  // what the framework called (the student's module records them)
 };
 
 Rendered renderWith(const Scene& scene, const Implementation& impl) {
@@ -125,6 +126,7 @@ Rendered renderWith(const Scene& scene, const Implementation& impl) {
   } catch (...) {
     out.error = "the code threw something that is not a std::exception";
   }
+  out.calls = Implementation::takeCalls();
   return out;
 }
 
@@ -346,6 +348,7 @@ void Viewer::loadStudentModule(const fs::path& module) {
     const fs::path copy = module_copies_ / ("module-" + std::to_string(++module_copy_count_) + ".so");
     fs::copy_file(module, copy, fs::copy_options::overwrite_existing);
     auto impl = Implementation::load(copy);
+    impl->recordCalls();  // the panel lists what a scene really called
     std::error_code error;
     fs::remove(copy, error);  // stays mapped
     student_ = impl.get();
@@ -932,7 +935,8 @@ void Viewer::drawPanel() {
   }
 
   if (s.loaded && ImGui::CollapsingHeader("Functions this scene calls")) {
-    for (const std::string& f : grader::requiredFunctions(s.edited)) ImGui::BulletText("%s", f.c_str());
+    if (actual_.calls.empty()) ImGui::TextUnformatted("(known once your code has rendered it)");
+    for (const std::string& f : actual_.calls) ImGui::BulletText("%s", f.c_str());
   }
   if (ImGui::CollapsingHeader("Keys and mouse")) {
     ImGui::TextUnformatted(

@@ -3,14 +3,13 @@
 // instructor's solutions/, or a submission), loaded as a module with dlopen.
 #pragma once
 
-#include "shadelab/module/ex01_table.h"
-#include "shadelab/module/ex02_table.h"
-#include "shadelab/module/ex03_table.h"
+#include "shadelab/module/exercises.h"
 
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace shadelab {
 
@@ -29,9 +28,19 @@ class Implementation {
   Implementation& operator=(const Implementation&) = delete;
 
   const std::filesystem::path& path() const { return path_; }
-  const Ex01Table& ex01() const { return *ex01_; }
-  const Ex02Table& ex02() const { return *ex02_; }
-  const Ex03Table& ex03() const { return *ex03_; }
+
+  // From now on every call through the tables is recorded, and takeCalls()
+  // returns the task tags called so far ("EX2.7 shade"), in declaration
+  // order, and forgets them. What the framework called for a scene, not what
+  // the module's functions call among themselves. One recording
+  // Implementation per process (the scene child's), on any thread.
+  void recordCalls();
+  static std::vector<std::string> takeCalls();
+  // ex01(), ex02(), ...: each exercise's table (shadelab/module/exercises.h).
+#define SHADELAB_TABLE_GETTER(number, ns, Table, FUNCTIONS) \
+  const Table& ns() const { return *ns##_; }
+  SHADELAB_EXERCISES(SHADELAB_TABLE_GETTER)
+#undef SHADELAB_TABLE_GETTER
 
  private:
   Implementation() = default;
@@ -39,10 +48,14 @@ class Implementation {
   const Table* table(const char* symbol) const;
   std::filesystem::path path_;
   void* handle_ = nullptr;
-  const Ex01Table* ex01_ = nullptr;
-  const Ex02Table* ex02_ = nullptr;
-  const Ex03Table* ex03_ = nullptr;
+#define SHADELAB_TABLE_POINTER(number, ns, Table, FUNCTIONS) const Table* ns##_ = nullptr;
+  SHADELAB_EXERCISES(SHADELAB_TABLE_POINTER)
+#undef SHADELAB_TABLE_POINTER
 };
+
+// Every declared function's tag and name ("EX2.7 shade"), in declaration
+// order (shadelab/module/exercises.h).
+std::vector<std::string> declaredFunctions();
 
 // Where `exercises`, `solutions` or an explicit path to a .so resolves to.
 // `modules_dir` is the build's modules/ folder.

@@ -28,7 +28,14 @@ std::vector<SceneEntry> discoverScenes(const std::filesystem::path& root, bool i
 std::vector<SceneEntry> filterScenes(const std::vector<SceneEntry>& entries,
                                      const std::vector<std::string>& patterns);
 
-// The student functions a scene calls, with their tags, e.g. "EX1.1 drawParallelogram".
-std::vector<std::string> requiredFunctions(const Scene& scene);
+// The functions the framework calls for a scene, with their tags, e.g.
+// "EX1.1 drawParallelogram": recorded from the solutions' render by `refs
+// update` in the reference's metadata (empty when there is no reference).
+// A student's own run records its calls in WorkerResult::called.
+std::vector<std::string> referenceCalls(const SceneEntry& entry);
+
+// The metadata key, and the text form: "EX2.7 shade; EX2.10 normalMatrix".
+inline constexpr const char* kCallsMetadataKey = "shadelab:calls";
+std::string joinCalls(const std::vector<std::string>& calls);
 
 }  // namespace shadelab::grader

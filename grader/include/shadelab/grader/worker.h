@@ -38,6 +38,10 @@ struct WorkerResult {
   Outcome outcome = Outcome::FrameworkError;
   std::string message;  // why, in words, when not Rendered
   RenderResult render;
+  // The functions the framework called through the tables while rendering
+  // ("EX2.7 shade"; Implementation::recordCalls). From the student's process:
+  // shown, never scored; only tags of declared functions are kept.
+  std::vector<std::string> called;
 };
 
 // How the children are isolated beyond their rlimits.
