@@ -120,6 +120,11 @@ shadelab_add_test(grader_tests
   grader/compare_test.cpp
   LABELS grader
   LIBS shadelab::grader)
+# The built-in grading defaults equal the shipped and documented ones.
+shadelab_add_test(policy_tests
+  grader/policy_test.cpp
+  LABELS grader
+  LIBS shadelab::framework)
 # Every declared exercise function has its contract, stub, solution, unit tests and a scene.
 shadelab_add_test(declarations_tests
   grader/declarations_test.cpp
@@ -206,7 +211,10 @@ endif()
 if(TARGET shadelab_solutions)
   add_test(NAME kit.builds_and_passes_its_own_tests
     COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/kit/check_kit.sh" $<TARGET_FILE:shadelab> "${PROJECT_SOURCE_DIR}")
-  set_tests_properties(kit.builds_and_passes_its_own_tests PROPERTIES LABELS kit TIMEOUT 3000)
+  # COST: the longest test (a whole build of the kit, ~15 min) starts first, so
+  # that the rest of the suite runs beside it instead of after it (a fresh CI
+  # clone has no timing history for ctest to order by).
+  set_tests_properties(kit.builds_and_passes_its_own_tests PROPERTIES LABELS kit TIMEOUT 3000 COST 100000)
 endif()
 
 # The repository stands alone: no comment or document cites notes outside it,

@@ -75,7 +75,9 @@ SweepResult sweep(const Scene& scene, const SweepOptions& options) {
     for (int stacks : options.stacks)
       for (int k : options.supersampling) {
         scenes.push_back(variant(scene, pipeline, stacks, k));
-        points.push_back({pipeline, stacks, k});
+        SweepPoint point;
+        point.pipeline = pipeline, point.stacks = stacks, point.supersampling = k;
+        points.push_back(point);
       }
   std::vector<const Scene*> pointers;
   for (const auto& s : scenes) pointers.push_back(&s);

@@ -296,7 +296,7 @@ namespace {
 std::vector<std::string> sandboxUsersFiles() {
   std::vector<std::string> found;
   const char* home = std::getenv("HOME");
-  for (const fs::path dir : {fs::path("/tmp"), fs::path("/var/tmp"), fs::path("/dev/shm"), fs::path(home ? home : "/root")}) {
+  for (const fs::path& dir : {fs::path("/tmp"), fs::path("/var/tmp"), fs::path("/dev/shm"), fs::path(home ? home : "/root")}) {
     std::error_code ec;
     for (const auto& e : fs::directory_iterator(dir, ec)) {
       struct stat st{};
@@ -327,7 +327,9 @@ int processesMentioning(const std::string& text) {
 // them; nothing is left in the shared folders and no process outlives the batch.
 TEST(Batch, TheCompilerAndTheUnitTestsSeeOnlyTheSubmission) {
   const std::string tag = std::to_string(getpid());
-  const fs::path class_dir = kRoot / (".e2e-class-" + tag), subs = class_dir / "submissions";
+  // Inside the repository, in its build folder: the other cases, run beside
+  // this one, check that nothing appears in the repository's sources.
+  const fs::path class_dir = fs::path(SHADELAB_BUILD_DIR) / ("e2e-class-" + tag), subs = class_dir / "submissions";
   const fs::path out = tempDir("batch-contained") / "out";
   fs::remove_all(class_dir);
   solutionsCopy(subs / "alice");

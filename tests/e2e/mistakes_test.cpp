@@ -32,11 +32,10 @@ Graded gradeMistake(const std::string& mistake) {
     // A warning is a difference too: it counts as "affected", but only "fail" catches the mistake.
     EXPECT_TRUE(s["status"] == "pass" || s["status"] == "warn" || s["status"] == "fail")
         << id << ": " << s["status"] << " " << s["message"];
-    const shadelab::Scene& scene =
-        g.scenes.emplace(id, shadelab::loadScene(s["file"].get<std::string>())).first->second;
+    g.scenes.emplace(id, shadelab::loadScene(s["file"].get<std::string>()));
     (s["status"] == "pass" ? g.passing : g.failing).insert(id);
-    if (s["status"] == "fail" && scene.grading.visibility == shadelab::Visibility::Public)
-      g.failing_public.insert(id);
+    // Public or held-out is the scene's folder (exercises/ or solutions/), as the grader says.
+    if (s["status"] == "fail" && s["visibility"] == "public") g.failing_public.insert(id);
     if (s["status"] == "fail" && s["mistake"].is_object() && s["mistake"]["name"] == mistake) g.named.insert(id);
   }
   return g;

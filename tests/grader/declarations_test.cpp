@@ -104,9 +104,10 @@ TEST(Declarations, EveryFunctionHasItsContractStubSolutionTestsAndAScene) {
       const std::string solutions = textUnder(exerciseFolder(kRoot / "solutions", d.exercise), {".cpp"});
       EXPECT_NE(solutions.find(" " + d.name + "("), std::string::npos) << "solutions/: " << d.name << " is not defined";
     }
-    if (d.track == "Math")
+    if (d.track == "Math") {
       EXPECT_NE(tests.find("(" + d.suite() + ","), std::string::npos)
           << "tests/exercises/: no unit-test group " << d.suite();
+    }
     if (kit) continue;  // a kit has only the public scenes' references
     if (!kUnitTestedOnly.count(who))
       EXPECT_TRUE(called.count(who)) << "no scene calls " << who << " (after `shadelab refs update`)";

@@ -97,7 +97,7 @@ struct Tolerance {
   int position_tolerance = 1;          // px: a pixel also matches one within +-N px, in both images (dEQP)
   double max_failing_fraction = 0;     // share of pixels allowed above the threshold
   double max_rmse = 3;                 // bound on the matched RMSE, 8-bit steps: a blank image cannot pass
-  double zero_credit_fraction = 0.05;  // partial credit falls linearly to 0 at this failing share
+  double zero_credit_fraction = 0.01;  // partial credit falls linearly to 0 at this failing share
   std::string why;                     // why this scene departs from its exercise's defaults
 };
 

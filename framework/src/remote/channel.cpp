@@ -120,14 +120,18 @@ void SharedChannel::reset() {
   fd_ = -1;
 }
 
-bool SharedChannel::sendCall(const std::string& body) {
+bool SharedChannel::put(std::uint32_t state, const std::string& body) {
   if (body.size() > capacity_) return false;
   std::memcpy(data(map_), body.data(), body.size());
   header(map_).length.store(static_cast<std::uint32_t>(body.size()), std::memory_order_relaxed);
-  header(map_).state.store(kCall, std::memory_order_release);
+  header(map_).state.store(state, std::memory_order_release);
   futexWake(header(map_).state);
   return true;
 }
+
+bool SharedChannel::sendCall(const std::string& body) { return put(kCall, body); }
+
+bool SharedChannel::sendReply(const std::string& body) { return put(kReply, body); }
 
 FrameStatus SharedChannel::awaitReply(std::string& body, Clock::time_point deadline,
                                       const std::function<bool()>& alive) {
@@ -150,13 +154,5 @@ FrameStatus SharedChannel::awaitCall(std::string& body, const std::function<bool
   return FrameStatus::Ok;
 }
 
-bool SharedChannel::sendReply(const std::string& body) {
-  if (body.size() > capacity_) return false;
-  std::memcpy(data(map_), body.data(), body.size());
-  header(map_).length.store(static_cast<std::uint32_t>(body.size()), std::memory_order_relaxed);
-  header(map_).state.store(kReply, std::memory_order_release);
-  futexWake(header(map_).state);
-  return true;
-}
 
 }  // namespace shadelab::remote::detail

@@ -46,6 +46,7 @@ class SharedChannel {
  private:
   SharedChannel(int fd, void* map, std::size_t capacity) : fd_(fd), map_(map), capacity_(capacity) {}
   void reset();
+  bool put(std::uint32_t state, const std::string& body);  // a message, then the state that announces it
   int fd_ = -1;
   void* map_ = nullptr;
   std::size_t capacity_ = 0;

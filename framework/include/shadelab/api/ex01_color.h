@@ -56,3 +56,19 @@ int provokingVertex(PrimitiveKind kind, int vertexCount);
 Color4 interpolateSmooth(const Color4& c0, const Color4& c1, const Color4& c2, const Vec3& weights);
 
 }  // namespace shadelab::ex01
+
+// ---- The list of this exercise's functions (framework use) ------------------
+// X(tag, name, track), one line per function above; track Gl = it issues GL
+// calls (graded by scenes), Math = plain C++ (graded by scenes and unit tests).
+// The framework makes its tables, module entry, unit-test proxy and call
+// recorder from this list (shadelab/module/exercises.h): a new function is
+// its contract above plus its line here.
+#define SHADELAB_EX01_FUNCTIONS(X)    \
+  X(EX1_1, drawParallelogram, Gl)     \
+  X(EX1_2, drawColoredMesh3f, Gl)     \
+  X(EX1_3, drawColoredMesh3ub, Gl)    \
+  X(EX1_4, setShadeModel, Gl)         \
+  X(EX1_5, floatToUnorm8, Math)       \
+  X(EX1_6, unorm8ToFloat, Math)       \
+  X(EX1_7, provokingVertex, Math)     \
+  X(EX1_8, interpolateSmooth, Math)

@@ -113,3 +113,26 @@ void setMaterial(const Material& material);
 void drawLitMesh(const Mesh& mesh);
 
 }  // namespace shadelab::ex02
+
+// ---- The list of this exercise's functions (framework use) ------------------
+// X(tag, name, track), one line per function above; track Gl = it issues GL
+// calls (graded by scenes), Math = plain C++ (graded by scenes and unit tests).
+// The framework makes its tables, module entry, unit-test proxy and call
+// recorder from this list (shadelab/module/exercises.h): a new function is
+// its contract above plus its line here.
+#define SHADELAB_EX02_FUNCTIONS(X)     \
+  X(EX2_1, reflect, Math)              \
+  X(EX2_2, lambert, Math)              \
+  X(EX2_3, phongSpecular, Math)        \
+  X(EX2_4, blinnSpecular, Math)        \
+  X(EX2_5, distanceAttenuation, Math)  \
+  X(EX2_6, spotlightFactor, Math)      \
+  X(EX2_7, shade, Math)                \
+  X(EX2_8, faceNormal, Math)           \
+  X(EX2_9, smoothNormals, Math)        \
+  X(EX2_10, normalMatrix, Math)        \
+  X(EX2_11, enableLighting, Gl)        \
+  X(EX2_12, setLightModel, Gl)         \
+  X(EX2_13, setLight, Gl)              \
+  X(EX2_14, setMaterial, Gl)           \
+  X(EX2_15, drawLitMesh, Gl)

@@ -112,3 +112,26 @@ void drawTexturedMesh(const Mesh& mesh);
 unsigned createCubeMap(const std::array<Texture8, 6>& faces);
 
 }  // namespace shadelab::ex03
+
+// ---- The list of this exercise's functions (framework use) ------------------
+// X(tag, name, track), one line per function above; track Gl = it issues GL
+// calls (graded by scenes), Math = plain C++ (graded by scenes and unit tests).
+// The framework makes its tables, module entry, unit-test proxy and call
+// recorder from this list (shadelab/module/exercises.h): a new function is
+// its contract above plus its line here.
+#define SHADELAB_EX03_FUNCTIONS(X)       \
+  X(EX3_1, wrapIndex, Math)              \
+  X(EX3_2, sampleNearest, Math)          \
+  X(EX3_3, sampleBilinear, Math)         \
+  X(EX3_4, halveTexture, Math)           \
+  X(EX3_5, levelOfDetail, Math)          \
+  X(EX3_6, sampleTexture, Math)          \
+  X(EX3_7, nearestPowerOfTwo, Math)      \
+  X(EX3_8, scaleImage, Math)             \
+  X(EX3_9, sphereMapping, Math)          \
+  X(EX3_10, textureEnvironment, Math)    \
+  X(EX3_11, cubeMapFace, Math)           \
+  X(EX3_12, createTexture, Gl)           \
+  X(EX3_13, setTextureEnvironment, Gl)   \
+  X(EX3_14, drawTexturedMesh, Gl)        \
+  X(EX3_15, createCubeMap, Gl)
