@@ -8,9 +8,7 @@ target_link_libraries(shadelab_api INTERFACE glm::glm)
 # Compiled into every implementation module (see cmake/ImplementationModule.cmake).
 set(SHADELAB_MODULE_ENTRY_SOURCES
   "${CMAKE_CURRENT_SOURCE_DIR}/module/abi_entry.cpp"
-  "${CMAKE_CURRENT_SOURCE_DIR}/module/ex01_entry.cpp"
-  "${CMAKE_CURRENT_SOURCE_DIR}/module/ex02_entry.cpp"
-  "${CMAKE_CURRENT_SOURCE_DIR}/module/ex03_entry.cpp"
+  "${CMAKE_CURRENT_SOURCE_DIR}/module/tables_entry.cpp"
   CACHE INTERNAL "Sources every implementation module includes")
 
 # shadelab::framework — scenes, meshes, images, GL contexts, pipelines.

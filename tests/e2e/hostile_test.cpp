@@ -313,31 +313,51 @@ TEST(Hostile, TheGradersEnvironmentNeverReachesStudentCode) {
 }
 
 TEST(Hostile, KillingTheGraderDuringUnitTestsLeavesNothing) {
-  // hostile_units: floatToUnorm8 crashes, unorm8ToFloat never returns.
+  // hostile_units (floatToUnorm8 crashes, unorm8ToFloat never returns), under
+  // a name of its own: other tests grade the same module beside this one.
   const fs::path dir = tempDir("hostile-kill-units");
+  const fs::path module = dir / ("hostile_units_kill_" + std::to_string(getpid()) + ".so");
+  fs::copy_file(moduleFile("hostile_units"), module);
+  const std::string name = module.filename().string();
   const pid_t grader = fork();
   if (grader == 0) {
     const std::string shadelab = std::string(SHADELAB_BUILD_DIR) + "/shadelab";
-    const std::string module = moduleFile("hostile_units").string(), json = (dir / "grade.json").string();
-    freopen("/dev/null", "w", stdout);
+    const std::string json = (dir / "grade.json").string();
+    if (!freopen("/dev/null", "w", stdout)) _exit(126);
     execl(shadelab.c_str(), shadelab.c_str(), "grade", "--impl", module.c_str(), "--unit-tests", "--scenes",
           "01_color/parallelogram", "--json", json.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
   ASSERT_GT(grader, 0);
-  bool started = false;
-  for (int i = 0; i < 600 && !started; ++i) {
-    started = !processesNamed("ex01_unit_tests").empty() && processesWith("hostile_units.so") > 0;
-    if (!started) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  // The grader's own unit-test program, once it runs with the module loaded in its server.
+  std::vector<pid_t> programs;
+  for (int i = 0; i < 1200 && programs.empty(); ++i) {
+    for (const pid_t p : processesNamed("ex01_unit_tests")) {
+      std::ifstream stat("/proc/" + std::to_string(p) + "/stat");
+      std::string text;
+      std::getline(stat, text);
+      const auto close = text.rfind(')');
+      if (close != std::string::npos && std::atoi(text.c_str() + close + 4) == grader && processesWith(name) > 0)
+        programs.push_back(p);
+    }
+    if (programs.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
-  ASSERT_TRUE(started) << "the unit tests never started";
+  ASSERT_FALSE(programs.empty()) << "the unit tests never started";
   kill(grader, SIGKILL);
   waitpid(grader, nullptr, 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  EXPECT_EQ(processesWith("hostile_units.so"), 0) << "the student's code outlived the grader";
-  for (int i = 0; i < 30 && !processesNamed("ex01_unit_tests").empty(); ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  EXPECT_TRUE(processesNamed("ex01_unit_tests").empty()) << "the unit-test program outlived the grader";
+  EXPECT_EQ(processesWith(name), 0) << "the student's code outlived the grader";
+  // Running, not a zombie waiting for whoever reaps orphans.
+  const auto running = [](pid_t p) {
+    std::ifstream stat("/proc/" + std::to_string(p) + "/stat");
+    std::string text;
+    std::getline(stat, text);
+    const auto close = text.rfind(')');
+    return close != std::string::npos && close + 2 < text.size() && text[close + 2] != 'Z';
+  };
+  for (const pid_t p : programs) {
+    for (int i = 0; i < 30 && running(p); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    EXPECT_FALSE(running(p)) << "the unit-test program " << p << " outlived the grader";
+  }
 }
 
 TEST(Hostile, ForgedRepliesCostTheirGroup) {

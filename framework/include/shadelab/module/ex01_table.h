@@ -1,7 +1,7 @@
 // Framework internals: students need not read this.
 // The table through which the host calls a module's exercise-01 functions,
 // made from SHADELAB_EX01_FUNCTIONS (the list at the end of the contract
-// header), as are the module's entry (framework/module/ex01_entry.cpp), the
+// header), as are the module's entry (framework/module/tables_entry.cpp), the
 // unit-test proxy (shadelab/module/remote.h) and the call recorder.
 #pragma once
 
