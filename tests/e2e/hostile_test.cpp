@@ -324,6 +324,7 @@ TEST(Hostile, KillingTheGraderDuringUnitTestsLeavesNothing) {
     const std::string shadelab = std::string(SHADELAB_BUILD_DIR) + "/shadelab";
     const std::string json = (dir / "grade.json").string();
     if (!freopen("/dev/null", "w", stdout)) _exit(126);
+    setenv("TMPDIR", dir.c_str(), 1);  // what a killed grader cannot clean up stays in here
     execl(shadelab.c_str(), shadelab.c_str(), "grade", "--impl", module.c_str(), "--unit-tests", "--scenes",
           "01_color/parallelogram", "--json", json.c_str(), static_cast<char*>(nullptr));
     _exit(127);
