@@ -27,7 +27,7 @@ __attribute__((no_instrument_function)) const std::vector<std::vector<void*>>& d
 #undef SHADELAB_TRACE_EXERCISE
 #undef SHADELAB_TRACE_ADDRESS
 
-std::atomic<bool> g_entered[16][64];
+std::atomic<bool> g_entered[shadelab::kMaxExercises][shadelab::kMaxFunctionsPerExercise];
 
 }  // namespace
 
@@ -48,7 +48,8 @@ __attribute__((no_instrument_function)) void __cyg_profile_func_exit(void*, void
 // SHADELAB_EXERCISES order) was entered since the last call; forgets it.
 __attribute__((visibility("default"), no_instrument_function)) bool shadelab_take_traced_call(std::size_t exercise,
                                                                                             std::size_t index) {
-  return exercise < 16 && index < 64 && g_entered[exercise][index].exchange(false);
+  return exercise < shadelab::kMaxExercises && index < shadelab::kMaxFunctionsPerExercise &&
+         g_entered[exercise][index].exchange(false);
 }
 
 }  // extern "C"

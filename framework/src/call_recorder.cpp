@@ -16,8 +16,7 @@ namespace shadelab {
 
 namespace {
 
-constexpr std::size_t kMaxExercises = 16, kMaxFunctions = 64;
-std::array<std::array<std::atomic<bool>, kMaxFunctions>, kMaxExercises> g_called{};
+std::array<std::array<std::atomic<bool>, kMaxFunctionsPerExercise>, kMaxExercises> g_called{};
 
 template <typename Table>
 const Table* g_module = nullptr;

@@ -39,7 +39,7 @@ struct Common {
 
   WorkerOptions workers(const std::string& implementation) const {
     return {resolveImplementation(implementation, executableDir() / "modules"), jobs, timeout,
-            sandbox == "bwrap" ? Sandbox::Bwrap : sandbox == "none" ? Sandbox::None : Sandbox::Auto, root,
+            sandbox == "bwrap" ? Sandbox::Bwrap : sandbox == "none" ? Sandbox::None : Sandbox::Auto,
             implementation == "solutions"};
   }
 };

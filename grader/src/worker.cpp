@@ -127,7 +127,7 @@ WorkerResult decode(Reader& in) {
     throw std::runtime_error("truncated worker result");
   const auto calls = in.pod<std::uint64_t>();
   if (calls > 256) throw std::runtime_error("corrupt worker result");
-  const std::vector<std::string> declared = declaredFunctions();
+  static const std::vector<std::string> declared = declaredFunctions();
   for (auto n = calls; n > 0; --n)
     if (std::string c = in.str(); std::find(declared.begin(), declared.end(), c) != declared.end()) r.called.push_back(c);
   return r;

@@ -1,5 +1,6 @@
-// An exercise-01 implementation whose unit-tested functions break the test
-// program itself: one segfaults, one never returns. The grader must score the
+// An exercise-01 implementation whose unit-tested functions break whatever
+// runs them (the unit-test server, or the test program in process): one
+// segfaults, one never returns. The grader must score the
 // other groups and give these two 0 (tests/e2e/cli_test.cpp, unit groups).
 #include "shadelab/api/ex01_color.h"
 

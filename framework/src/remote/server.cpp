@@ -47,7 +47,7 @@ std::string text(const std::string& s) {
 
 int serveCalls(const Implementation& impl, int socket, int channel_fd) {
   // handlers[exercise][index], in the order of each SHADELAB_EXnn_FUNCTIONS.
-  std::array<std::vector<Handler>, 16> handlers;
+  std::array<std::vector<Handler>, kMaxExercises> handlers;
 #define SHADELAB_SERVE_ENTRY(tag, name, track) list.push_back(handler<Track::track>(table.name));
 #define SHADELAB_SERVE_EXERCISE(number, ns, Table, FUNCTIONS) \
   {                                                           \

@@ -115,11 +115,8 @@ void drawLitMesh(const Mesh& mesh);
 }  // namespace shadelab::ex02
 
 // ---- The list of this exercise's functions (framework use) ------------------
-// X(tag, name, track), one line per function above; track Gl = it issues GL
-// calls (graded by scenes), Math = plain C++ (graded by scenes and unit tests).
-// The framework makes its tables, module entry, unit-test proxy and call
-// recorder from this list (shadelab/module/exercises.h): a new function is
-// its contract above plus its line here.
+// X(tag, name, track), one line per function above, as in ex01_color.h: a
+// new function is its contract above plus its line here.
 #define SHADELAB_EX02_FUNCTIONS(X)     \
   X(EX2_1, reflect, Math)              \
   X(EX2_2, lambert, Math)              \

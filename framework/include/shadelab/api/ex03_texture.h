@@ -114,11 +114,8 @@ unsigned createCubeMap(const std::array<Texture8, 6>& faces);
 }  // namespace shadelab::ex03
 
 // ---- The list of this exercise's functions (framework use) ------------------
-// X(tag, name, track), one line per function above; track Gl = it issues GL
-// calls (graded by scenes), Math = plain C++ (graded by scenes and unit tests).
-// The framework makes its tables, module entry, unit-test proxy and call
-// recorder from this list (shadelab/module/exercises.h): a new function is
-// its contract above plus its line here.
+// X(tag, name, track), one line per function above, as in ex01_color.h: a
+// new function is its contract above plus its line here.
 #define SHADELAB_EX03_FUNCTIONS(X)       \
   X(EX3_1, wrapIndex, Math)              \
   X(EX3_2, sampleNearest, Math)          \

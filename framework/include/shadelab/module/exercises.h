@@ -9,6 +9,14 @@
 #include "shadelab/module/ex02_table.h"
 #include "shadelab/module/ex03_table.h"
 
+#include <cstddef>
+
+namespace shadelab {
+// Bounds of the fixed-size arrays indexed by exercise and function position
+// (unit-test server, call recorder, call tracer).
+inline constexpr std::size_t kMaxExercises = 16, kMaxFunctionsPerExercise = 64;
+}  // namespace shadelab
+
 #define SHADELAB_EXERCISES(X)                            \
   X(1, ex01, Ex01Table, SHADELAB_EX01_FUNCTIONS)         \
   X(2, ex02, Ex02Table, SHADELAB_EX02_FUNCTIONS)         \

@@ -56,7 +56,6 @@ struct WorkerOptions {
   int jobs = 2;                  // workers at once
   double timeout_seconds = 20;   // per scene, wall clock
   Sandbox sandbox = Sandbox::None;
-  std::filesystem::path root;    // the repository: the sandbox hides it (solutions/, refs/) but for the scenes
   bool trusted = false;          // the instructor's solutions: keep the grader's user id, no sandbox under Auto
   std::uint64_t address_space_bytes = 0;  // per scene; 0 = defaultAddressSpaceLimit()
 };
