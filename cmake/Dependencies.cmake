@@ -26,7 +26,7 @@ shadelab_require_package(CLI11_FOUND "CLI11" "libcli11-dev")
 find_package(tinyobjloader CONFIG QUIET)
 shadelab_require_package(tinyobjloader_FOUND "tinyobjloader" "libtinyobjloader-dev")
 
-# Submissions as .zip, .tar, .tar.gz: read entry by entry (grader/src/unpack.cpp).
+# Submissions as .zip, .tar, .tar.gz: read entry by entry (grader/src/batch/unpack.cpp).
 find_package(LibArchive QUIET)
 shadelab_require_package(LibArchive_FOUND "libarchive" "libarchive-dev")
 

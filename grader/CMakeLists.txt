@@ -1,30 +1,39 @@
 # shadelab::grader — discovery, comparison, workers, reports.
 add_library(shadelab_grader STATIC
-  src/catalogue.cpp
-  src/compare.cpp
-  src/worker.cpp
-  src/sandbox.cpp
+  # references/: which scenes exist, their reference images, the mistake catalogue
+  src/references/catalogue.cpp
+  src/references/refs.cpp
+  src/references/mistakes.cpp
+  # compare/: scoring one image against its reference, sweeps, per-term variants
+  src/compare/compare.cpp
+  src/compare/sweep.cpp
+  src/compare/terms.cpp
+  # isolation/: running student code (forked scene workers, bubblewrap, the jail)
+  src/isolation/process.cpp
   src/isolation/jail.cpp
-  src/grade.cpp
-  src/report.cpp
-  src/junit_report.cpp
-  src/gradescope_report.cpp
-  src/html_report.cpp
-  src/sweep.cpp
-  src/unit_tests.cpp
-  src/process.cpp
-  src/submission.cpp
-  src/unpack.cpp
-  src/printable.cpp
-  src/gradebook.cpp
-  src/submission_build.cpp
-  src/batch.cpp
-  src/kit.cpp
-  src/refs.cpp
-  src/terms.cpp
-  src/mistakes.cpp)
+  src/isolation/fork_engine.cpp
+  src/isolation/sandbox.cpp
+  src/isolation/worker.cpp
+  # grading/: one implementation's scenes and unit tests to a verdict
+  src/grading/grade.cpp
+  src/grading/unit_tests.cpp
+  # report/: the verdict as a table, results.json, JUnit, Gradescope, HTML
+  src/report/report.cpp
+  src/report/junit_report.cpp
+  src/report/gradescope_report.cpp
+  src/report/html_report.cpp
+  # batch/: a class of submissions: unpack, build, grade, gradebook
+  src/batch/submission.cpp
+  src/batch/unpack.cpp
+  src/batch/printable.cpp
+  src/batch/gradebook.cpp
+  src/batch/submission_build.cpp
+  src/batch/batch.cpp
+  # cli/: the student kit (main.cpp, the CLI itself, is the executable below)
+  src/cli/kit.cpp)
 add_library(shadelab::grader ALIAS shadelab_grader)
-target_include_directories(shadelab_grader PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
+target_include_directories(shadelab_grader PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include"
+  PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")  # internals as "isolation/jail.h"
 target_link_libraries(shadelab_grader PUBLIC shadelab::framework PRIVATE shadelab::warnings)
 target_link_libraries(shadelab_grader PRIVATE LibArchive::LibArchive)  # submissions as .zip/.tar(.gz)
 
@@ -46,7 +55,7 @@ target_compile_definitions(shadelab_grader PRIVATE
   SHADELAB_EXERCISE_SOURCES="${_exercise_sources}")
 
 # The CLI lives at build/shadelab; it finds modules in build/modules/.
-add_executable(shadelab src/main.cpp)
+add_executable(shadelab src/cli/main.cpp)
 target_link_libraries(shadelab PRIVATE shadelab::grader CLI11::CLI11 shadelab::warnings)
 target_compile_definitions(shadelab PRIVATE SHADELAB_SOURCE_ROOT="${SHADELAB_SOURCE_ROOT}")
 set_target_properties(shadelab PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")

@@ -292,7 +292,7 @@ TEST(Batch, RefusedNamesAndArchivesAreListedNotGraded) {
 namespace {
 
 // Entries directly in the folders every process shares that belong to a user
-// of the grader's sandboxes (2^30 and up: jail.h, worker.cpp): any is a leak.
+// of the grader's sandboxes (2^30 and up: jail.h, fork_engine.cpp): any is a leak.
 std::vector<std::string> sandboxUsersFiles() {
   std::vector<std::string> found;
   const char* home = std::getenv("HOME");

@@ -68,7 +68,7 @@ inline const Loaded& loaded() {
   return result;
 }
 
-// The marker the grader looks for (grader/src/unit_tests.cpp): the call never
+// The marker the grader looks for (grader/src/grading/unit_tests.cpp): the call never
 // came back properly, so the whole group scores 0 as a crash or a timeout.
 inline constexpr const char* kServerFailure = "[unit-test server] ";
 

@@ -1,8 +1,8 @@
-// Unpacking submissions (grader/src/unpack.cpp): hostile archives made here
+// Unpacking submissions (grader/src/batch/unpack.cpp): hostile archives made here
 // with libarchive's writer (or patched by hand where the writer is honest)
 // are refused with the archive and entry named, leave nothing behind, and
 // write nothing outside the folder; a good archive unpacks exactly.
-#include "unpack.h"
+#include "batch/unpack.h"
 
 #include <archive.h>
 #include <archive_entry.h>

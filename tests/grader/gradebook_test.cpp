@@ -1,8 +1,8 @@
 // Student ids, their printable form, discovery of a submissions folder, and
-// the gradebook's CSV (grader/src/{submission,printable,gradebook}.cpp).
-#include "gradebook.h"
-#include "printable.h"
-#include "submission.h"
+// the gradebook's CSV (grader/src/batch/{submission,printable,gradebook}.cpp).
+#include "batch/gradebook.h"
+#include "batch/printable.h"
+#include "batch/submission.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

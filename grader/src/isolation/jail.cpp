@@ -1,4 +1,4 @@
-#include "jail.h"
+#include "isolation/jail.h"
 
 #include <signal.h>
 #include <sys/stat.h>

@@ -78,7 +78,7 @@ struct GradeRun {
   double points = 0, max_points = 0;
   double seconds = 0;
   bool held_out_included = false;
-  std::string isolation;  // how student code was isolated: "bwrap" or "rlimits" (docs/isolation.md)
+  Isolation isolation = Isolation::Rlimits;  // how student code was isolated (docs/isolation.md)
   bool allPassed() const;
 };
 

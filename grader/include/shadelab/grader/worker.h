@@ -63,11 +63,19 @@ struct WorkerOptions {
 // One result per scene, in the same order.
 std::vector<WorkerResult> renderInWorkers(const std::vector<const Scene*>& scenes, const WorkerOptions& options);
 
-// What renderInWorkers will use for these options: "bwrap" or "rlimits".
+// How student code was in fact isolated (Sandbox is what was asked for).
+enum class Isolation {
+  Rlimits,  // forked children with rlimits, a timeout and (as root) a user of their own
+  Bwrap,    // the same, inside bubblewrap
+};
+
+const char* toString(Isolation isolation);  // "rlimits", "bwrap": results.json's "isolation"
+
+// What renderInWorkers will use for these options.
 // Resolves Sandbox::Auto by trying bwrap once per process, and then prints
 // "bubblewrap not available: student code runs with rlimits only" to stderr.
 // Throws std::runtime_error for Sandbox::Bwrap when bwrap does not work.
-std::string isolationFor(const WorkerOptions& options);
+Isolation isolationFor(const WorkerOptions& options);
 
 // The address-space limit per scene: max(8 GiB, 4 GiB + 128 MiB per CPU).
 // A 512x512 scene needs about 1.5 GiB on 2 CPUs, 3 GiB with 32 llvmpipe threads.

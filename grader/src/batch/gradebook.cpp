@@ -1,4 +1,4 @@
-#include "gradebook.h"
+#include "batch/gradebook.h"
 
 #include <algorithm>
 #include <cstdio>

@@ -1,6 +1,6 @@
 #include "shadelab/grader/unit_tests.h"
 
-#include "process.h"
+#include "isolation/process.h"
 #include "isolation/jail.h"
 
 #include <nlohmann/json.hpp>

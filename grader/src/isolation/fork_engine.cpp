@@ -1,7 +1,12 @@
-#include "shadelab/grader/worker.h"
+// The fork-per-scene engine: each scene renders in a child of its own with
+// rlimits, a wall-clock timeout, its output captured in a capped file and, as
+// root, a user of its own; the parent turns how the child ended into an
+// Outcome. Runs as is for rlimits-only isolation and inside the bubblewrap
+// sandbox (sandbox.cpp) for bwrap; docs/isolation.md has the model.
+#include "isolation/fork_engine.h"
 
-#include "sandbox.h"
 #include "isolation/jail.h"
+#include "isolation/result_codec.h"
 
 #include "shadelab/gl_context.h"
 #include "shadelab/student_error.h"
@@ -24,7 +29,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <iostream>
 #include <map>
 #include <new>
 #include <optional>
@@ -34,104 +38,7 @@ namespace shadelab::grader {
 
 namespace fs = std::filesystem;
 
-const char* toString(Outcome outcome) {
-  switch (outcome) {
-    case Outcome::Rendered: return "rendered";
-    case Outcome::NotImplemented: return "not implemented";
-    case Outcome::StudentError: return "error";
-    case Outcome::FrameworkError: return "framework error";
-    case Outcome::Crashed: return "crash";
-    case Outcome::TimedOut: return "timeout";
-    case Outcome::OutOfMemory: return "out of memory";
-  }
-  return "?";
-}
-
-std::uint64_t defaultAddressSpaceLimit() {
-  const std::uint64_t cpus = std::max(1u, std::thread::hardware_concurrency());
-  return std::max<std::uint64_t>(8ull << 30, (4ull << 30) + cpus * (128ull << 20));
-}
-
 namespace {
-
-// ---- the worker's answer: a length-prefixed binary record -----------------
-
-class Writer {
- public:
-  template <typename T> void pod(const T& v) { out_.append(reinterpret_cast<const char*>(&v), sizeof v); }
-  void str(const std::string& s) { pod<std::uint64_t>(s.size()); out_.append(s); }
-  void floats(const std::vector<float>& v) {
-    pod<std::uint64_t>(v.size());
-    out_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(float));
-  }
-  std::string& bytes() { return out_; }
- private:
-  std::string out_;
-};
-
-class Reader {
- public:
-  Reader(const std::string& bytes, std::size_t at = 0) : bytes_(bytes), at_(at) {}
-  template <typename T> T pod() { T v{}; take(&v, sizeof v); return v; }
-  std::string str() { std::string s(checked(pod<std::uint64_t>(), 1), '\0'); take(s.data(), s.size()); return s; }
-  std::vector<float> floats() {
-    std::vector<float> v(checked(pod<std::uint64_t>(), sizeof(float)));
-    take(v.data(), v.size() * sizeof(float));
-    return v;
-  }
-  std::size_t at() const { return at_; }
- private:
-  void take(void* to, std::size_t n) {
-    if (n > bytes_.size() - at_) throw std::runtime_error("truncated worker result");
-    std::memcpy(to, bytes_.data() + at_, n);
-    at_ += n;
-  }
-  std::size_t checked(std::uint64_t n, std::size_t size) const {
-    if (n > (bytes_.size() - at_) / size) throw std::runtime_error("corrupt worker result");
-    return static_cast<std::size_t>(n);
-  }
-  const std::string& bytes_;
-  std::size_t at_;
-};
-
-void encode(Writer& w, const WorkerResult& r) {
-  w.pod(static_cast<int>(r.outcome));
-  w.str(r.message);
-  w.pod(r.render.milliseconds);
-  w.str(r.render.gl.backend); w.str(r.render.gl.version); w.str(r.render.gl.renderer); w.str(r.render.gl.vendor);
-  w.pod<std::uint64_t>(r.render.gl_errors.size());
-  for (const auto& e : r.render.gl_errors) w.str(e);
-  w.pod(r.render.numeric);
-  w.pod(r.render.image.width); w.pod(r.render.image.height);
-  w.floats(r.render.image.pixels);
-  w.pod<std::uint64_t>(r.called.size());
-  for (const auto& c : r.called) w.str(c);
-}
-
-WorkerResult decode(Reader& in) {
-  WorkerResult r;
-  const int outcome = in.pod<int>();
-  if (outcome < 0 || outcome > static_cast<int>(Outcome::OutOfMemory)) throw std::runtime_error("corrupt worker result");
-  r.outcome = static_cast<Outcome>(outcome);
-  r.message = in.str();
-  r.render.milliseconds = in.pod<double>();
-  r.render.gl.backend = in.str(); r.render.gl.version = in.str(); r.render.gl.renderer = in.str(); r.render.gl.vendor = in.str();
-  const auto errors = in.pod<std::uint64_t>();
-  if (errors > 4096) throw std::runtime_error("corrupt worker result");
-  for (auto n = errors; n > 0; --n) r.render.gl_errors.push_back(in.str());
-  r.render.numeric = in.pod<NumericIssues>();
-  r.render.image.width = in.pod<int>(); r.render.image.height = in.pod<int>();
-  r.render.image.pixels = in.floats();
-  if (r.render.image.width < 0 || r.render.image.height < 0 ||
-      r.render.image.pixels.size() != std::size_t(r.render.image.width) * r.render.image.height * 4)
-    throw std::runtime_error("truncated worker result");
-  const auto calls = in.pod<std::uint64_t>();
-  if (calls > 256) throw std::runtime_error("corrupt worker result");
-  static const std::vector<std::string> declared = declaredFunctions();
-  for (auto n = calls; n > 0; --n)
-    if (std::string c = in.str(); std::find(declared.begin(), declared.end(), c) != declared.end()) r.called.push_back(c);
-  return r;
-}
 
 bool writeAll(int fd, const std::string& bytes) {
   for (std::size_t at = 0; at < bytes.size();) {
@@ -153,9 +60,9 @@ std::string readFile(const fs::path& file) {
 int g_result_fd = -1;  // where the child writes its answer (also from the atexit hook)
 
 void writeResult(const WorkerResult& r) {
-  Writer w;
-  encode(w, r);
-  writeAll(g_result_fd, w.bytes());
+  std::string bytes;
+  detail::encodeResult(bytes, r);
+  writeAll(g_result_fd, bytes);
 }
 
 // Student code that calls exit() would otherwise run the process's exit
@@ -414,24 +321,6 @@ fs::path mesaShaderCache() {
   return !base.empty() && fs::is_directory(cache, ec) ? cache : fs::path();
 }
 
-std::string encodeResults(const std::vector<WorkerResult>& results) {
-  Writer w;
-  w.pod<std::uint64_t>(0x31525753u);  // "SWR1"
-  w.pod<std::uint64_t>(results.size());
-  for (const auto& r : results) encode(w, r);
-  return std::move(w.bytes());
-}
-
-std::vector<WorkerResult> decodeResults(const std::string& blob, std::size_t count) {
-  Reader in(blob);
-  if (in.pod<std::uint64_t>() != 0x31525753u) throw std::runtime_error("the sandboxed worker sent no results");
-  if (in.pod<std::uint64_t>() != count) throw std::runtime_error("the sandboxed worker sent the wrong number of results");
-  std::vector<WorkerResult> results;
-  for (std::size_t i = 0; i < count; ++i) results.push_back(decode(in));
-  if (in.at() != blob.size()) throw std::runtime_error("the sandboxed worker sent more than its results");
-  return results;
-}
-
 std::vector<WorkerResult> renderForked(const std::vector<const Scene*>& scenes, const WorkerOptions& options,
                                        const ForkOptions& fork_options) {
   using Clock = std::chrono::steady_clock;
@@ -535,8 +424,7 @@ std::vector<WorkerResult> renderForked(const std::vector<const Scene*>& scenes, 
         }
       } else if (WIFEXITED(status) && !blob.empty()) {  // exit code 3 = early exit, recorded
         try {
-          Reader in(blob);
-          r = decode(in);
+          r = detail::decodeResult(blob);
         } catch (const std::exception& e) {
           r.outcome = Outcome::StudentError;
           r.message = std::string("the worker's result is unreadable (") + e.what() + "); did student code exit early?";
@@ -577,14 +465,5 @@ std::vector<WorkerResult> renderForked(const std::vector<const Scene*>& scenes, 
 }
 
 }  // namespace detail
-
-std::vector<WorkerResult> renderInWorkers(const std::vector<const Scene*>& scenes, const WorkerOptions& options) {
-  if (scenes.empty()) return {};
-  if (isolationFor(options) == "bwrap") return detail::renderInSandbox(scenes, options);
-  detail::ForkOptions fork_options;
-  if (geteuid() == 0) fork_options.uid_base = detail::uidBaseFor(getpid());
-  if (!options.trusted) fork_options.mesa_cache_seed = detail::mesaShaderCache();
-  return detail::renderForked(scenes, options, fork_options);
-}
 
 }  // namespace shadelab::grader

@@ -1,6 +1,6 @@
 #include "shadelab/grader/kit.h"
 
-#include "process.h"
+#include "isolation/process.h"
 
 #include <unistd.h>
 

@@ -1,4 +1,4 @@
-#include "process.h"
+#include "isolation/process.h"
 
 #include <fcntl.h>
 #include <poll.h>

@@ -1,14 +1,16 @@
 // The bubblewrap sandbox. One `bwrap` per grading run builds the namespaces
 // (mount, network, pid, ipc, uts; a user namespace when not root) around a
 // placeholder process; a fork of the grader joins them with setns() and runs
-// the fork-per-scene engine (worker.cpp) inside, so that the scenes, already
+// the fork-per-scene engine (fork_engine.cpp) inside, so that the scenes, already
 // loaded (and possibly modified in memory, like the per-term variants), need
 // not be sent anywhere and no second program has to start. The images come
 // back through a pipe; the trusted parent compares them. docs/isolation.md
 // has the model: what is hidden, what each limit is, what happens without bwrap.
-#include "sandbox.h"
+#include "isolation/sandbox.h"
 
+#include "isolation/fork_engine.h"
 #include "isolation/jail.h"
+#include "isolation/result_codec.h"
 
 #include <fcntl.h>
 #include <linux/capability.h>
@@ -382,23 +384,5 @@ std::vector<WorkerResult> renderInSandbox(const std::vector<const Scene*>& scene
 }
 
 }  // namespace detail
-
-std::string isolationFor(const WorkerOptions& options) {
-  if (options.sandbox == Sandbox::None) return "rlimits";
-  if (options.sandbox == Sandbox::Auto && options.trusted) return "rlimits";
-  static std::once_flag probed;
-  static bool works = false;
-  static std::string why;
-  std::call_once(probed, [] { works = detail::bwrapWorks(why); });
-  if (works) return "bwrap";
-  if (options.sandbox == Sandbox::Bwrap)
-    throw std::runtime_error("--sandbox bwrap: bubblewrap does not work here (" + why +
-                             "); install it, or use --sandbox auto to run with rlimits only");
-  static std::once_flag warned;
-  std::call_once(warned, [] {
-    std::cerr << "warning: bubblewrap not available: student code runs with rlimits only (" << why << ")\n";
-  });
-  return "rlimits";
-}
 
 }  // namespace shadelab::grader

@@ -1,5 +1,6 @@
-// Internals shared by worker.cpp (the fork-per-scene engine) and sandbox.cpp
-// (bubblewrap and the hidden `shadelab __render-worker` subcommand).
+// The fork-per-scene engine (internal): one child per scene with rlimits, a
+// timeout and, as root, a user of its own. worker.cpp runs it directly for
+// rlimits-only isolation; sandbox.cpp runs it inside bubblewrap.
 #pragma once
 
 #include "shadelab/grader/worker.h"
@@ -8,7 +9,6 @@
 
 #include <cstdint>
 #include <filesystem>
-#include <string>
 #include <vector>
 
 namespace shadelab::grader::detail {
@@ -33,16 +33,5 @@ std::uint32_t uidBaseFor(pid_t owner);
 // Where Mesa keeps this user's shader cache (MESA_SHADER_CACHE_DIR, XDG_CACHE_HOME
 // or ~/.cache, + mesa_shader_cache); empty when disabled or absent.
 std::filesystem::path mesaShaderCache();
-
-// Results travel from the sandboxed worker to the trusted parent as one blob.
-std::string encodeResults(const std::vector<WorkerResult>& results);
-// Throws std::runtime_error when the blob is truncated or does not hold `count` results.
-std::vector<WorkerResult> decodeResults(const std::string& blob, std::size_t count);
-
-// renderInWorkers with Sandbox::Bwrap: one sandboxed worker for the whole run.
-std::vector<WorkerResult> renderInSandbox(const std::vector<const Scene*>& scenes, const WorkerOptions& options);
-
-// Whether `bwrap` runs here with the flags renderInSandbox uses; `why` says why not.
-bool bwrapWorks(std::string& why);
 
 }  // namespace shadelab::grader::detail

@@ -138,7 +138,7 @@ nlohmann::json toJson(const GradeRun& run) {
                      {"passed", g.passed}, {"points", g.points}, {"max_points", g.max_points}, {"message", g.message}});
   return {{"implementation", run.implementation}, {"points", run.points}, {"max_points", run.max_points},
           {"unit_tests", units},
-          {"isolation", run.isolation},
+          {"isolation", toString(run.isolation)},
           {"seconds", run.seconds}, {"all_passed", run.allPassed()}, {"held_out_included", run.held_out_included},
           {"renderer", renderer}, {"compiler", compilerDescription()}, {"scenes", scenes}};
 }

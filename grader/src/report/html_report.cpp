@@ -4,7 +4,7 @@
 // are folded.
 #include "shadelab/grader/report.h"
 
-#include "markup.h"
+#include "report/markup.h"
 
 #include <algorithm>
 #include <chrono>

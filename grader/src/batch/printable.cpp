@@ -1,4 +1,4 @@
-#include "printable.h"
+#include "batch/printable.h"
 
 #include <cstdint>
 #include <cstdio>

@@ -1,6 +1,6 @@
-#include "unpack.h"
+#include "batch/unpack.h"
 
-#include "printable.h"
+#include "batch/printable.h"
 
 #include <archive.h>
 #include <archive_entry.h>

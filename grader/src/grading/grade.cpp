@@ -186,8 +186,7 @@ GradeRun grade(const GradeOptions& options) {
   breakDownTerms(run.scenes, scenes, options);
   if (!options.unit_tests_dir.empty()) {
     // Student code runs only in the sandboxed server; trusted code in process.
-    const std::string isolation = isolationFor(options.workers);
-    const UnitIsolation unit_isolation = isolation == "bwrap"         ? UnitIsolation::Bwrap
+    const UnitIsolation unit_isolation = run.isolation == Isolation::Bwrap ? UnitIsolation::Bwrap
                                          : options.workers.trusted ? UnitIsolation::InProcess
                                                                    : UnitIsolation::Rlimits;
     run.unit_groups = runUnitTests({options.unit_tests_dir, options.workers.module, options.root, unit_isolation});

@@ -3,7 +3,7 @@
 // (crash, timeout, error, out of memory) is an <error>.
 #include "shadelab/grader/report.h"
 
-#include "markup.h"
+#include "report/markup.h"
 
 #include <cstdio>
 #include <map>

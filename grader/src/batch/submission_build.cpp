@@ -1,7 +1,7 @@
-#include "submission_build.h"
+#include "batch/submission_build.h"
 
 #include "isolation/jail.h"
-#include "process.h"
+#include "isolation/process.h"
 
 #include <sys/stat.h>
 #include <unistd.h>

@@ -3,11 +3,11 @@
 #include "shadelab/atomic_file.h"
 #include "shadelab/grader/grade.h"
 #include "shadelab/grader/report.h"
-#include "gradebook.h"
-#include "markup.h"
-#include "printable.h"
-#include "submission.h"
-#include "submission_build.h"
+#include "batch/gradebook.h"
+#include "report/markup.h"
+#include "batch/printable.h"
+#include "batch/submission.h"
+#include "batch/submission_build.h"
 #include "isolation/jail.h"
 
 #include <nlohmann/json.hpp>
@@ -260,7 +260,7 @@ int runBatch(const BatchOptions& o, std::ostream& out) {
   }
   writeNotGraded(o.out, not_graded);
   out << "batch: " << mine.size() << " of " << submissions.size() << " submissions in shard " << o.shard.index << "/"
-      << o.shard.count << ", isolation " << isolationFor(o.workers) << "\n";
+      << o.shard.count << ", isolation " << toString(isolationFor(o.workers)) << "\n";
 
   // The prebuilt pieces, in a folder the compiler's users can reach; gone
   // with this run (submission_build.h: the compiler runs like student code).
@@ -270,7 +270,7 @@ int runBatch(const BatchOptions& o, std::ostream& out) {
     ~RemoveAtEnd() { std::error_code ec; fs::remove_all(folder, ec); }
   } remove_cache{build_cache};
   detail::BuildConfig config = detail::defaultBuildConfig(o.root, build_cache);
-  config.bwrap = isolationFor(o.workers) == "bwrap";
+  config.bwrap = isolationFor(o.workers) == Isolation::Bwrap;
   detail::prepareBuildCache(config);
   writeGradebook(o.out);
 

@@ -1,7 +1,7 @@
-#include "submission.h"
+#include "batch/submission.h"
 
-#include "unpack.h"
-#include "printable.h"
+#include "batch/unpack.h"
+#include "batch/printable.h"
 
 #include <algorithm>
 #include <array>

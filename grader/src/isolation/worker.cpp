@@ -1,0 +1,71 @@
+// renderInWorkers: chooses the isolation (docs/isolation.md) and hands the
+// scenes to the fork-per-scene engine, inside bubblewrap or with rlimits only.
+#include "shadelab/grader/worker.h"
+
+#include "isolation/fork_engine.h"
+#include "isolation/sandbox.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <iostream>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+namespace shadelab::grader {
+
+const char* toString(Outcome outcome) {
+  switch (outcome) {
+    case Outcome::Rendered: return "rendered";
+    case Outcome::NotImplemented: return "not implemented";
+    case Outcome::StudentError: return "error";
+    case Outcome::FrameworkError: return "framework error";
+    case Outcome::Crashed: return "crash";
+    case Outcome::TimedOut: return "timeout";
+    case Outcome::OutOfMemory: return "out of memory";
+  }
+  return "?";
+}
+
+const char* toString(Isolation isolation) {
+  switch (isolation) {
+    case Isolation::Rlimits: return "rlimits";
+    case Isolation::Bwrap: return "bwrap";
+  }
+  return "?";
+}
+
+std::uint64_t defaultAddressSpaceLimit() {
+  const std::uint64_t cpus = std::max(1u, std::thread::hardware_concurrency());
+  return std::max<std::uint64_t>(8ull << 30, (4ull << 30) + cpus * (128ull << 20));
+}
+
+Isolation isolationFor(const WorkerOptions& options) {
+  if (options.sandbox == Sandbox::None) return Isolation::Rlimits;
+  if (options.sandbox == Sandbox::Auto && options.trusted) return Isolation::Rlimits;
+  static std::once_flag probed;
+  static bool works = false;
+  static std::string why;
+  std::call_once(probed, [] { works = detail::bwrapWorks(why); });
+  if (works) return Isolation::Bwrap;
+  if (options.sandbox == Sandbox::Bwrap)
+    throw std::runtime_error("--sandbox bwrap: bubblewrap does not work here (" + why +
+                             "); install it, or use --sandbox auto to run with rlimits only");
+  static std::once_flag warned;
+  std::call_once(warned, [] {
+    std::cerr << "warning: bubblewrap not available: student code runs with rlimits only (" << why << ")\n";
+  });
+  return Isolation::Rlimits;
+}
+
+std::vector<WorkerResult> renderInWorkers(const std::vector<const Scene*>& scenes, const WorkerOptions& options) {
+  if (scenes.empty()) return {};
+  if (isolationFor(options) == Isolation::Bwrap) return detail::renderInSandbox(scenes, options);
+  detail::ForkOptions fork_options;
+  if (geteuid() == 0) fork_options.uid_base = detail::uidBaseFor(getpid());
+  if (!options.trusted) fork_options.mesa_cache_seed = detail::mesaShaderCache();
+  return detail::renderForked(scenes, options, fork_options);
+}
+
+}  // namespace shadelab::grader
