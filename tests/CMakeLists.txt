@@ -42,10 +42,13 @@ if(TARGET shadelab_solutions)
 else()
   set(SHADELAB_UNIT_IMPL "${CMAKE_BINARY_DIR}/modules/shadelab_exercises.so")
 endif()
-# shadelab_add_unit_test(NAME SOURCE): one exercise's unit tests, loading the
-# module at SHADELAB_UNIT_IMPL (overridable at run time with SHADELAB_IMPL).
-function(shadelab_add_unit_test name source)
-  shadelab_add_test(${name} ${source} LABELS unit LIBS shadelab::framework)
+# shadelab_add_unit_test(NAME SOURCES...): one exercise's unit tests (a file per
+# function, one program: the grader finds it by name), loading the module at
+# SHADELAB_UNIT_IMPL (overridable at run time with SHADELAB_IMPL). The sources
+# go in the order of the tags: the test list, and the grader's report, follow it.
+function(shadelab_add_unit_test name)
+  shadelab_add_test(${name} ${ARGN} LABELS unit LIBS shadelab::framework)
+  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/exercises")  # unit_support.h
   target_compile_definitions(${name} PRIVATE SHADELAB_UNIT_IMPL="${SHADELAB_UNIT_IMPL}")
   add_dependencies(${name} shadelab_exercises)
   if(TARGET shadelab_solutions)
@@ -53,9 +56,36 @@ function(shadelab_add_unit_test name source)
   endif()
 endfunction()
 
-shadelab_add_unit_test(ex01_unit_tests exercises/ex01_color_test.cpp)
-shadelab_add_unit_test(ex02_unit_tests exercises/ex02_lighting_test.cpp)
-shadelab_add_unit_test(ex03_unit_tests exercises/ex03_texture_test.cpp)
+shadelab_add_unit_test(ex01_unit_tests
+  exercises/ex01_color/float_to_unorm8_test.cpp
+  exercises/ex01_color/unorm8_to_float_test.cpp
+  exercises/ex01_color/provoking_vertex_test.cpp
+  exercises/ex01_color/interpolate_smooth_test.cpp
+  exercises/ex01_color/gl_track_test.cpp)
+shadelab_add_unit_test(ex02_unit_tests
+  exercises/ex02_lighting/reflect_test.cpp
+  exercises/ex02_lighting/lambert_test.cpp
+  exercises/ex02_lighting/specular_test.cpp
+  exercises/ex02_lighting/distance_attenuation_test.cpp
+  exercises/ex02_lighting/spotlight_factor_test.cpp
+  exercises/ex02_lighting/shade_test.cpp
+  exercises/ex02_lighting/face_normal_test.cpp
+  exercises/ex02_lighting/smooth_normals_test.cpp
+  exercises/ex02_lighting/normal_matrix_test.cpp
+  exercises/ex02_lighting/gl_track_test.cpp)
+shadelab_add_unit_test(ex03_unit_tests
+  exercises/ex03_texture/wrap_index_test.cpp
+  exercises/ex03_texture/sample_nearest_test.cpp
+  exercises/ex03_texture/sample_bilinear_test.cpp
+  exercises/ex03_texture/halve_texture_test.cpp
+  exercises/ex03_texture/level_of_detail_test.cpp
+  exercises/ex03_texture/sample_texture_test.cpp
+  exercises/ex03_texture/nearest_power_of_two_test.cpp
+  exercises/ex03_texture/scale_image_test.cpp
+  exercises/ex03_texture/sphere_mapping_test.cpp
+  exercises/ex03_texture/texture_environment_test.cpp
+  exercises/ex03_texture/cube_map_face_test.cpp
+  exercises/ex03_texture/gl_track_test.cpp)
 if(TARGET shadelab_solutions)
   add_dependencies(implementation_tests shadelab_solutions)
 endif()

@@ -522,8 +522,9 @@ TEST(ToUnorm8, RoundsToNearest) {
   for (int k = 0; k <= 255; ++k) {
     EXPECT_EQ(toUnorm8(k / 255.0f), k) << "toUnorm8(" << k << "/255)";
     if (k < 255) {
-      // Two ulps around (k + 0.5) / 255 the exact product decides (see ex01_color_test.cpp
-      // for the one-ulp band where float rounding may go either way).
+      // Two ulps around (k + 0.5) / 255 the exact product decides (see
+      // tests/exercises/ex01_color/float_to_unorm8_test.cpp for the one-ulp band where float
+      // rounding may go either way).
       const float boundary = static_cast<float>((k + 0.5) / 255.0);
       const float below = std::nextafter(std::nextafter(boundary, 0.0f), 0.0f);
       const float above = std::nextafter(std::nextafter(boundary, 2.0f), 2.0f);
