@@ -11,6 +11,7 @@ add_library(shadelab_grader STATIC
   # isolation/: running student code (forked scene workers, bubblewrap, the jail)
   src/isolation/process.cpp
   src/isolation/jail.cpp
+  src/isolation/result_codec.cpp
   src/isolation/fork_engine.cpp
   src/isolation/sandbox.cpp
   src/isolation/worker.cpp
