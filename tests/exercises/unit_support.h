@@ -95,6 +95,16 @@ void runGuarded(const char* tag, const Table* Loaded::*table, Body body) {
   }
 }
 
+// UNIT_TEST(ex02, Ex02Table, reseed(), EX2_1_reflect, Name) { ... uses `ex02` ... }: one test
+// of an exercise's table, its body run by runGuarded after `before` (each exercise's EXnn_TEST).
+#define UNIT_TEST(ns, Table, before, suite, name)                       \
+  void suite##_##name##_Body(const shadelab::Table& ns);                \
+  TEST(suite, name) {                                                   \
+    before;                                                             \
+    unit::runGuarded(#suite, &unit::Loaded::ns, suite##_##name##_Body); \
+  }                                                                     \
+  void suite##_##name##_Body(const shadelab::Table& ns)
+
 // Calls f once per argument list, in order, and returns the results: in
 // process a plain loop; through the proxy one round trip for all of them
 // (a sweep of 300,000 calls would otherwise wait on 600,000 wake-ups).

@@ -25,10 +25,7 @@ using Limits = std::numeric_limits<float>;
 // ---- the module under test (unit_support.h) ---------------------------------
 
 // EX01_TEST(EX1_5_floatToUnorm8, Name) { ... uses `ex01` (const Ex01Table&) ... }
-#define EX01_TEST(suite, name)                                                                  \
-  void suite##_##name##_Body(const Ex01Table& ex01);                                            \
-  TEST(suite, name) { unit::runGuarded(#suite, &unit::Loaded::ex01, suite##_##name##_Body); } \
-  void suite##_##name##_Body(const Ex01Table& ex01)
+#define EX01_TEST(suite, name) UNIT_TEST(ex01, Ex01Table, (void)0, suite, name)
 
 // ---- how failures name their inputs ------------------------------------------
 

@@ -57,13 +57,7 @@ inline std::mt19937& rng() {
 inline void reseed() { rng().seed(kSeed); }
 
 // EX02_TEST(EX2_1_reflect, Name) { ... uses `ex02` (const Ex02Table&) ... }
-#define EX02_TEST(suite, name)                                              \
-  void suite##_##name##_Body(const Ex02Table& ex02);                        \
-  TEST(suite, name) {                                                       \
-    reseed();                                                               \
-    unit::runGuarded(#suite, &unit::Loaded::ex02, suite##_##name##_Body); \
-  }                                                                         \
-  void suite##_##name##_Body(const Ex02Table& ex02)
+#define EX02_TEST(suite, name) UNIT_TEST(ex02, Ex02Table, reseed(), suite, name)
 
 // ---- how failures name their inputs ------------------------------------------
 

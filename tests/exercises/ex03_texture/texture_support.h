@@ -64,13 +64,7 @@ inline std::mt19937& rng() {
 inline void reseed() { rng().seed(kSeed); }
 
 // EX03_TEST(EX3_1_wrapIndex, Name) { ... uses `ex03` (const Ex03Table&) ... }
-#define EX03_TEST(suite, name)                                              \
-  void suite##_##name##_Body(const Ex03Table& ex03);                        \
-  TEST(suite, name) {                                                       \
-    reseed();                                                               \
-    unit::runGuarded(#suite, &unit::Loaded::ex03, suite##_##name##_Body); \
-  }                                                                         \
-  void suite##_##name##_Body(const Ex03Table& ex03)
+#define EX03_TEST(suite, name) UNIT_TEST(ex03, Ex03Table, reseed(), suite, name)
 
 // A random float in [lo, hi).
 inline float uniform(float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(rng()); }
