@@ -7,12 +7,15 @@ pkg_check_modules(IMGUI QUIET IMPORTED_TARGET imgui)
 shadelab_require_package(IMGUI_FOUND "Dear ImGui (pkg-config imgui)" "libimgui-dev")
 
 # What does not need a window: scene edits and the JSON writer, the camera
-# controls, the difference views, the source watcher and module builder.
+# controls, the difference views, the source watcher and module builder, the
+# state model (what is shown and why) and the scripted mode.
 add_library(shadelab_viewer_core STATIC
   src/scene_edit.cpp
   src/scene_writer.cpp
   src/view_images.cpp
-  src/module_builder.cpp)
+  src/module_builder.cpp
+  src/viewer_state.cpp
+  src/scripted.cpp)
 add_library(shadelab::viewer_core ALIAS shadelab_viewer_core)
 target_include_directories(shadelab_viewer_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_link_libraries(shadelab_viewer_core
@@ -31,6 +34,8 @@ target_include_directories(shadelab_viewer_core PRIVATE "${CMAKE_CURRENT_BINARY_
 add_executable(shadelab-view
   src/main.cpp
   src/viewer.cpp
+  src/panel.cpp
+  src/image_area.cpp
   src/window_gl.cpp
   src/imgui_renderer.cpp)
 target_link_libraries(shadelab-view PRIVATE
