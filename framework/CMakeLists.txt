@@ -41,7 +41,13 @@ add_library(shadelab_framework STATIC
   src/obj_check.cpp
   src/bounded_file.cpp
   src/json_locator.cpp
-  src/scene_loader.cpp)
+  src/json_reader.cpp
+  src/scene_reader.cpp
+  src/scene_objects.cpp
+  src/scene_lights.cpp
+  src/scene_textures.cpp
+  src/scene_grading.cpp
+  src/scene_writer.cpp)
 add_library(shadelab::framework ALIAS shadelab_framework)
 target_include_directories(shadelab_framework PRIVATE src
   "${SHADELAB_OSMESA_INCLUDE_DIR}" "${SHADELAB_EGL_INCLUDE_DIR}")

@@ -20,6 +20,7 @@ endfunction()
 shadelab_add_test(framework_tests
   framework/meshes_test.cpp
   framework/scene_test.cpp
+  framework/scene_round_trip_test.cpp
   LABELS framework
   LIBS shadelab::framework tinyobjloader::tinyobjloader)
 

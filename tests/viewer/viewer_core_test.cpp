@@ -3,7 +3,7 @@
 // the source watcher and module builder (a syntax error's message, then a fix).
 #include "module_builder.h"
 #include "scene_edit.h"
-#include "scene_writer.h"
+#include "shadelab/scene_writer.h"
 #include "view_images.h"
 
 #include "shadelab/grader/catalogue.h"
@@ -101,7 +101,7 @@ TEST(ViewerSettings, MistakesSayWhatIsAccepted) {
   EXPECT_TRUE(contains(message("material.shininess=200"), "[0, 128]")) << message("material.shininess=200");
   EXPECT_TRUE(contains(message("material.shine=2"), "ambient, diffuse, specular, emission or shininess"));
   EXPECT_TRUE(contains(message("lights[3].diffuse=1,1,1"), "the scene has 1")) << message("lights[3].diffuse=1,1,1");
-  EXPECT_TRUE(contains(message("objects[0].material.diffuse=1,0"), "r,g,b"));
+  EXPECT_TRUE(contains(message("objects[0].material.diffuse=1,0"), "[r, g, b]")) << "the scene schema's words";
   EXPECT_TRUE(contains(message("colour=1"), "is not a known key"));
   EXPECT_TRUE(contains(message("shininess"), "key=value"));
   EXPECT_EQ(message("lights[0].position=0,0,1,0"), "(no error)") << "a point light may become directional";

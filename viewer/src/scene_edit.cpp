@@ -1,16 +1,19 @@
 #include "scene_edit.h"
 
+#include "shadelab/scene_names.h"
+#include "shadelab/scene_writer.h"
+
 #include <glm/gtc/quaternion.hpp>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <optional>
 
 namespace shadelab::viewer {
 
 namespace {
+
+using Json = nlohmann::ordered_json;
 
 std::vector<std::string> split(const std::string& text, char separator) {
   std::vector<std::string> parts;
@@ -45,113 +48,141 @@ Segment parseSegment(const std::string& text, const std::string& key) {
   return {text.substr(0, open), std::size_t(std::stoul(digits))};
 }
 
+// The text after '=' as JSON: numbers separated by commas become a number or an
+// array, true/false (or 1/0) a boolean where the field is one, anything else a
+// string. Whether the field takes it is the scene schema's to say.
 class Value {
  public:
+  enum class Shape { Word, Number, List, Boolean };
+
   Value(std::string key, std::string text) : key_(std::move(key)), text_(std::move(text)) {}
 
-  std::vector<float> numbers(std::initializer_list<std::size_t> counts, const char* shape) const {
-    std::vector<float> out;
+  Json json(Shape shape) const {
+    if (shape == Shape::Boolean) {
+      if (text_ == "true" || text_ == "1") return true;
+      if (text_ == "false" || text_ == "0") return false;
+      return text_;
+    }
+    if (shape == Shape::Word) return text_;
+    Json list = Json::array();
     for (const std::string& part : split(text_, ',')) {
       const std::string t = trim(part);
-      char* end = nullptr;
-      errno = 0;
-      const float v = std::strtof(t.c_str(), &end);
-      if (t.empty() || end != t.c_str() + t.size() || errno == ERANGE || !std::isfinite(v))
-        fail(std::string("must be ") + shape + " (numbers separated by commas)");
-      out.push_back(v);
+      const Json number = Json::parse(t, nullptr, false);
+      if (t.empty() || !number.is_number()) return text_;
+      list.push_back(number);
     }
-    if (std::find(counts.begin(), counts.end(), out.size()) == counts.end())
-      fail(std::string("must be ") + shape + "; got " + std::to_string(out.size()) + " numbers");
-    return out;
-  }
-  float number(float lo, float hi, const char* range) const {
-    const float v = numbers({1}, "one number")[0];
-    if (!(v >= lo && v <= hi)) fail(std::string("must be in ") + range);
-    return v;
-  }
-  Color4 color() const {
-    const auto v = numbers({3, 4}, "a color r,g,b or r,g,b,a");
-    return {v[0], v[1], v[2], v.size() == 4 ? v[3] : 1.0f};
-  }
-  Vec3 vec3() const {
-    const auto v = numbers({3}, "x,y,z");
-    return {v[0], v[1], v[2]};
-  }
-  bool boolean() const {
-    if (text_ == "true" || text_ == "1") return true;
-    if (text_ == "false" || text_ == "0") return false;
-    fail("must be true or false");
+    if (shape == Shape::Number && list.size() == 1) return list[0];
+    return list;
   }
   const std::string& text() const { return text_; }
   [[noreturn]] void fail(const std::string& what) const {
     throw SettingError("--set " + key_ + "=" + text_ + ": " + key_ + " " + what);
+  }
+  [[noreturn]] void refused(const std::string& schema_message) const {
+    throw SettingError("--set " + key_ + "=" + text_ + ": " + schema_message);
   }
 
  private:
   std::string key_, text_;
 };
 
-void setMaterial(Material& m, const std::string& field, const Value& v) {
-  if (field == "ambient") m.ambient = v.color();
-  else if (field == "diffuse") m.diffuse = v.color();
-  else if (field == "specular") m.specular = v.color();
-  else if (field == "emission") m.emission = v.color();
-  else if (field == "shininess") m.shininess = v.number(0, 128, "[0, 128]");
-  else v.fail("is not a material field; use ambient, diffuse, specular, emission or shininess");
+using Shape = Value::Shape;
+
+// The fields --set edits, with the shape of their values.
+struct Field {
+  std::string_view name;
+  Shape shape;
+};
+constexpr Field kTopFields[] = {{"pipeline", Shape::Word}, {"specular_model", Shape::Word}, {"size", Shape::List}};
+constexpr Field kMaterialFields[] = {{"ambient", Shape::List},  {"diffuse", Shape::List},
+                                     {"specular", Shape::List}, {"emission", Shape::List},
+                                     {"shininess", Shape::Number}};
+constexpr Field kLightFields[] = {{"ambient", Shape::List},        {"diffuse", Shape::List},
+                                  {"specular", Shape::List},       {"position", Shape::List},
+                                  {"spot_direction", Shape::List}, {"spot_exponent", Shape::Number},
+                                  {"spot_cutoff", Shape::Number},  {"attenuation", Shape::List}};
+constexpr Field kLightModelFields[] = {
+    {"ambient", Shape::List}, {"local_viewer", Shape::Boolean}, {"two_side", Shape::Boolean}};
+constexpr Field kCameraFields[] = {
+    {"eye", Shape::List}, {"target", Shape::List}, {"up", Shape::List}, {"fovy", Shape::Number}};
+
+// "a, b or c" of the fields' names.
+template <std::size_t N>
+std::string listed(const Field (&fields)[N]) {
+  std::string out;
+  for (std::size_t i = 0; i < N; ++i) out += (i == 0 ? "" : i + 1 == N ? " or " : ", ") + std::string(fields[i].name);
+  return out;
 }
 
-void setLight(Light& l, const std::string& field, const Value& v) {
-  if (field == "ambient") l.ambient = v.color();
-  else if (field == "diffuse") l.diffuse = v.color();
-  else if (field == "specular") l.specular = v.color();
-  else if (field == "position") {
-    const auto p = v.numbers({4}, "x,y,z,w (w = 0: directional)");
-    l.position = {p[0], p[1], p[2], p[3]};
-  } else if (field == "spot_direction") l.spot_direction = v.vec3();
-  else if (field == "spot_exponent") l.spot_exponent = v.number(0, 128, "[0, 128]");
-  else if (field == "spot_cutoff") {
-    const float c = v.numbers({1}, "one number")[0];
-    if (!((c >= 0 && c <= 90) || c == 180)) v.fail("must be in [0, 90], or 180 for no spotlight");
-    l.spot_cutoff = c;
-  } else if (field == "attenuation") {
-    const auto k = v.numbers({3}, "k0,k1,k2");
-    if (k[0] < 0 || k[1] < 0 || k[2] < 0) v.fail("must be >= 0 (constant, linear, quadratic)");
-    l.constant_attenuation = k[0];
-    l.linear_attenuation = k[1];
-    l.quadratic_attenuation = k[2];
-  } else {
-    v.fail("is not a light field; use ambient, diffuse, specular, position, spot_direction, "
-           "spot_exponent, spot_cutoff or attenuation");
+// The field's value as JSON, or a message naming the fields there are.
+template <std::size_t N>
+Json fieldValue(const Field (&fields)[N], const std::string& field, const Value& v, const char* what) {
+  for (const Field& f : fields) {
+    if (f.name == field) return v.json(f.shape);
   }
-  if (l.position.w == 0 && l.spot_cutoff != 180)
-    v.fail("would make a directional light (w = 0) a spotlight; GL spotlights need w != 0");
+  v.fail(std::string("is not ") + what + "; use " + listed(fields));
 }
 
-template <class T, class F>
-void forSelected(std::vector<T>& items, const Segment& segment, const Value& v, const char* what, F&& apply) {
+// The indices a segment selects ("lights": all of them, "lights[1]": one).
+std::vector<std::size_t> selected(std::size_t count, const Segment& segment, const Value& v, const char* what) {
   if (segment.index) {
-    if (*segment.index >= items.size())
+    if (*segment.index >= count)
       v.fail(std::string("names ") + what + " " + std::to_string(*segment.index) + ", but the scene has " +
-             std::to_string(items.size()));
-    apply(items[*segment.index]);
+             std::to_string(count));
+    return {*segment.index};
+  }
+  if (count == 0) v.fail(std::string("applies to every ") + what + ", but the scene has none");
+  std::vector<std::size_t> all(count);
+  for (std::size_t i = 0; i < count; ++i) all[i] = i;
+  return all;
+}
+
+// Puts the setting into the scene's JSON (as the writer writes it).
+void edit(Json& doc, const Scene& scene, const std::string& key, const Value& v) {
+  std::vector<Segment> path;
+  for (const std::string& part : split(key, '.')) path.push_back(parseSegment(part, key));
+  const auto field = [&](std::size_t n) -> const std::string& {
+    if (path.size() != n + 1) v.fail("is not a known key; " + settingsHelp());
+    return path[n].name;
+  };
+  const std::string& head = path[0].name;
+  if (path.size() == 1 && !path[0].index && std::any_of(std::begin(kTopFields), std::end(kTopFields),
+                                                        [&](const Field& f) { return f.name == head; })) {
+    doc[head] = fieldValue(kTopFields, head, v, "a scene field");
+    if (head == "pipeline") {
+      const auto allowed = allowedPipelines(scene);
+      const auto wanted = scene_names::valueOf(scene_names::kPipelines, v.text());
+      if (wanted && std::find(allowed.begin(), allowed.end(), *wanted) == allowed.end())
+        v.fail("cannot be " + v.text() + " for this scene (gouraud needs lights and no texture; sphere-mapped "
+               "texture coordinates need phong)");
+    }
+  } else if ((head == "material" && !path[0].index) || (head == "objects" && path.size() == 3 &&
+                                                         path[1].name == "material")) {
+    const std::string& f = field(head == "material" ? 1 : 2);
+    const Json value = fieldValue(kMaterialFields, f, v, "a material field");
+    for (const std::size_t i : selected(scene.objects.size(), head == "material" ? Segment{} : path[0], v, "object"))
+      doc["objects"][i]["material"][f] = value;
+  } else if (head == "lights" || (head == "light" && !path[0].index)) {
+    const std::string& f = field(1);
+    const Json value = fieldValue(kLightFields, f, v, "a light field");
+    for (const std::size_t i : selected(scene.lights.size(), path[0], v, "light")) {
+      doc["lights"][i][f] = value;
+      doc["lights"][i].erase("kind");  // the writer names the kind the new values make
+    }
+  } else if (head == "light_model") {
+    const std::string& f = field(1);
+    doc["light_model"][f] = fieldValue(kLightModelFields, f, v, "a light_model field");
+  } else if (head == "camera") {
+    const std::string& f = field(1);
+    doc["camera"][f] = fieldValue(kCameraFields, f, v, "an editable camera field");
   } else {
-    if (items.empty()) v.fail(std::string("applies to every ") + what + ", but the scene has none");
-    for (T& item : items) apply(item);
+    v.fail("is not a known key; " + settingsHelp());
   }
 }
 
 }  // namespace
 
-void applyTo(Scene& scene, const std::string& assignment);
-
-const char* toString(Pipeline pipeline) {
-  switch (pipeline) {
-    case Pipeline::Gl: return "gl";
-    case Pipeline::Gouraud: return "gouraud";
-    case Pipeline::Phong: return "phong";
-  }
-  return "?";
-}
+const char* toString(Pipeline pipeline) { return scene_names::nameOf(scene_names::kPipelines, pipeline).data(); }
 
 std::vector<Pipeline> allowedPipelines(const Scene& scene) {
   const bool textured = std::any_of(scene.objects.begin(), scene.objects.end(), [](const Object& o) { return o.texture.has_value(); });
@@ -163,83 +194,29 @@ std::vector<Pipeline> allowedPipelines(const Scene& scene) {
   return out;
 }
 
+// The setting goes into the scene as written, and the scene is read back: the
+// schema checks the value, with the same rules and messages as a scene file.
 void applySetting(Scene& target, const std::string& assignment) {
-  Scene scene = target;  // a refused setting changes nothing
-  applyTo(scene, assignment);
-  target = std::move(scene);
-}
-
-void applyTo(Scene& scene, const std::string& assignment) {
   const auto equals = assignment.find('=');
   if (equals == std::string::npos || equals == 0)
     throw SettingError("--set " + assignment + ": write key=value, e.g. material.shininess=20");
   const std::string key = trim(assignment.substr(0, equals));
   const Value v(key, trim(assignment.substr(equals + 1)));
-  std::vector<Segment> path;
-  for (const std::string& part : split(key, '.')) path.push_back(parseSegment(part, key));
-
-  const auto field = [&](std::size_t n) -> const std::string& {
-    if (path.size() != n + 1) v.fail("is not a known key; " + settingsHelp());
-    return path[n].name;
-  };
-  const std::string& head = path[0].name;
-  if (head == "pipeline" && path.size() == 1) {
-    Pipeline p;
-    if (v.text() == "gl") p = Pipeline::Gl;
-    else if (v.text() == "gouraud") p = Pipeline::Gouraud;
-    else if (v.text() == "phong") p = Pipeline::Phong;
-    else v.fail("must be gl, gouraud or phong");
-    const auto allowed = allowedPipelines(scene);
-    if (std::find(allowed.begin(), allowed.end(), p) == allowed.end())
-      v.fail("cannot be " + v.text() + " for this scene (gouraud needs lights and no texture; sphere-mapped "
-             "texture coordinates need phong)");
-    scene.pipeline = p;
-  } else if (head == "specular_model" && path.size() == 1) {
-    if (v.text() == "blinn") scene.specular_model = ex02::SpecularModel::Blinn;
-    else if (v.text() == "phong") scene.specular_model = ex02::SpecularModel::Phong;
-    else v.fail("must be blinn or phong");
-  } else if (head == "size" && path.size() == 1) {
-    const auto s = v.numbers({2}, "W,H");
-    if (s[0] < 1 || s[1] < 1 || s[0] > 4096 || s[1] > 4096 || s[0] != std::floor(s[0]) || s[1] != std::floor(s[1]))
-      v.fail("must be two integers in [1, 4096]");
-    scene.width = int(s[0]);
-    scene.height = int(s[1]);
-    scene.camera.aspect = float(scene.width) / float(scene.height);
-  } else if (head == "material" && !path[0].index) {
-    const std::string& f = field(1);
-    Segment all{"objects", std::nullopt};
-    forSelected(scene.objects, all, v, "object", [&](Object& o) { setMaterial(o.material, f, v); });
-  } else if (head == "objects" && path.size() == 3 && path[1].name == "material") {
-    const std::string& f = field(2);
-    forSelected(scene.objects, path[0], v, "object", [&](Object& o) { setMaterial(o.material, f, v); });
-  } else if (head == "lights" || (head == "light" && !path[0].index)) {
-    const std::string& f = field(1);
-    forSelected(scene.lights, path[0], v, "light", [&](Light& l) { setLight(l, f, v); });
-  } else if (head == "light_model") {
-    const std::string& f = field(1);
-    if (f == "ambient") scene.light_model.ambient = v.color();
-    else if (f == "local_viewer") scene.light_model.local_viewer = v.boolean();
-    else if (f == "two_side") scene.light_model.two_side = v.boolean();
-    else v.fail("is not a light_model field; use ambient, local_viewer or two_side");
-  } else if (head == "camera") {
-    const std::string& f = field(1);
-    Camera c = scene.camera;
-    if (f == "eye") c.eye = v.vec3();
-    else if (f == "target") c.target = v.vec3();
-    else if (f == "up") c.up = v.vec3();
-    else if (f == "fovy") {
-      if (c.projection != Camera::Projection::Perspective) v.fail("applies only to a perspective camera");
-      c.fovy = v.number(1, 179, "[1, 179] degrees");
-    } else {
-      v.fail("is not an editable camera field; use eye, target, up or fovy");
-    }
-    const Vec3 forward = c.target - c.eye;
-    if (glm::length(forward) == 0 || glm::length(glm::cross(glm::normalize(forward), c.up)) < 1e-6f)
-      v.fail("leaves the camera without a view direction (eye = target, or up parallel to it)");
-    scene.camera = c;
-  } else {
-    v.fail("is not a known key; " + settingsHelp());
+  Json doc = sceneJson(target, target.file);
+  edit(doc, target, key, v);
+  Scene edited;
+  try {
+    edited = loadSceneText(target.file, doc.dump(2));
+  } catch (const SceneError& e) {
+    v.refused(e.message());
   }
+  // Not a GL rule but the viewer's: it never turns a directional light into a spotlight.
+  const auto directionalSpot = [](const Light& l) { return l.position.w == 0 && l.spot_cutoff != 180; };
+  for (std::size_t i = 0; i < edited.lights.size(); ++i) {
+    if (directionalSpot(edited.lights[i]) && !directionalSpot(target.lights[i]))
+      v.fail("would make a directional light (w = 0) a spotlight; GL spotlights need w != 0");
+  }
+  target = std::move(edited);
 }
 
 std::string settingsHelp() {

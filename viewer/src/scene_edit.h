@@ -26,8 +26,9 @@ class SettingError : public std::invalid_argument {
 //                                  attenuation (k0,k1,k2)
 //   light_model.ambient=r,g,b[,a]   light_model.local_viewer=true|false   light_model.two_side=...
 //   camera.eye=x,y,z  camera.target=...  camera.up=...  camera.fovy=degrees
-// Values are checked against the ranges loadScene accepts. Throws SettingError
-// naming the key and what it accepts.
+// The edit is made on the scene as the framework writes it and read back, so the
+// scene schema checks the value (ranges, types, what the pipeline can draw).
+// Throws SettingError naming the key and what it accepts.
 void applySetting(Scene& scene, const std::string& assignment);
 
 // The keys applySetting understands, for messages and --help.

@@ -7,7 +7,7 @@
 #include "imgui_renderer.h"
 #include "panel.h"
 #include "scene_edit.h"
-#include "scene_writer.h"
+#include "shadelab/scene_writer.h"
 #include "scripted.h"
 #include "view_images.h"
 #include "viewer_state.h"

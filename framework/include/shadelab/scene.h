@@ -8,6 +8,7 @@
 #include "shadelab/api/ex03_texture.h"
 #include "shadelab/api/lighting_types.h"
 #include "shadelab/api/mesh.h"
+#include "shadelab/json_reader.h"
 
 #include <array>
 #include <filesystem>
@@ -66,10 +67,34 @@ enum class NormalSource {
   Smooth,  // the student's smoothNormals (EX2.9)
 };
 
+// Where an object's mesh comes from, as the scene file says (the writer writes it back).
+struct MeshSpec {
+  enum class Kind { Parallelogram, Triangle, Quad, Polygon, Cube, Sphere, Plane, Torus, Obj };
+  Kind kind = Kind::Parallelogram;
+  int sides = 16;                   // polygon (required there), torus
+  int stacks = 16, slices = 32;     // sphere
+  int nx = 1, ny = 1;               // plane
+  float major_radius = 1, minor_radius = 0.25f;
+  int rings = 32;                   // torus
+  std::string file;                 // obj: relative to the scene file's folder
+};
+
+// Where a texture image comes from: a file or a generator with its parameters.
+struct TextureImageSpec {
+  enum class Source { File, Checkerboard, UvGrid, Gradient };
+  Source source = Source::Checkerboard;
+  std::string file;  // as written: relative to the scene file's folder, or absolute
+  int width = 64, height = 64;
+  int squares = 8;  // checkerboard
+  int cells = 8;    // uv grid
+  Color4 first{1, 1, 1, 1}, second{0, 0, 0, 1};  // checkerboard, gradient
+};
+
 // An object's texture as the scene file describes it; the pipelines build the
 // texture GL receives from it with the student's functions (rescaling, mipmaps).
 struct TextureSpec {
   std::string description;  // "checkerboard 64x64", a file name, ...
+  TextureImageSpec source;
   Texture8 image;           // row 0 = t = 0
   bool rescale_to_power_of_two = false;  // EX3.7 + EX3.8 before upload
   bool mipmaps = false;                  // levels by EX3.4 down to 1x1
@@ -77,17 +102,34 @@ struct TextureSpec {
   EnvMode env = EnvMode::Modulate;
 };
 
+// Which key gave an object's per-vertex colors (Mesh::colors holds them all).
+enum class VertexColors {
+  Uniform,  // none: every vertex has the object's color
+  Floats,   // "colors"
+  Bytes,    // "colors_ub", integers / 255
+};
+
 struct Object {
   std::string mesh_description;  // e.g. "sphere 16x32" or "teapot.obj", for reports
+  MeshSpec mesh_spec;
   Mesh mesh;                     // generated or loaded by loadScene
   Transform transform;
   Material material;
   Color4 color{1, 1, 1, 1};  // the object's single color (glColor), when it has no per-vertex colors
   GlDraw draw = GlDraw::ColoredMesh3f;  // unlit gl scenes; lit ones use ex02::drawLitMesh
   NormalSource normals = NormalSource::Mesh;
+  VertexColors vertex_colors = VertexColors::Uniform;
   std::optional<TextureSpec> texture;
   bool sphere_mapping = false;  // phong pipeline: (s,t) per pixel from the student's sphereMapping (EX3.9)
+  // "texcoords": {"scale", "offset"}, already applied to mesh.texcoords.
+  Vec2 texcoord_scale{1, 1}, texcoord_offset{0, 0};
 };
+
+// A light's "kind" in a scene file: GL has none, only a position's w and a cutoff.
+enum class LightKind { Directional, Point, Spot };
+
+// GL's defaults for GL_LIGHT0 + index: LIGHT0 alone has white diffuse and specular.
+Light defaultLight(std::size_t index);
 
 // How close a render must be to its reference (docs/grading.md). Each
 // exercise's defaults live in exercises/NN_name/grading.json; a scene's
@@ -119,32 +161,28 @@ struct Scene {
   ex02::SpecularModel specular_model = ex02::SpecularModel::Blinn;
   Color4 background{0, 0, 0, 1};
   std::optional<std::array<Texture8, 6>> background_cube_map;  // faces in CubeFace order
+  std::array<TextureImageSpec, 6> background_cube_map_images;   // where each face comes from
   Camera camera;
   std::vector<Object> objects;
   bool lighting = false;
   std::vector<Light> lights;  // at most 8, in GL_LIGHT0.. order
   LightModel light_model;
   Grading grading;
+  // The file's "grading" object as written, for the writer; absent when it has none.
+  std::optional<JsonSection> grading_section;
 
   std::string id() const { return exercise + "/" + name; }
 };
 
 // A problem with a scene file: where it is and what to do about it.
-class SceneError : public std::runtime_error {
- public:
-  SceneError(std::filesystem::path file, int line, int column, const std::string& message);
-  const std::filesystem::path& file() const { return file_; }
-  int line() const { return line_; }
-  int column() const { return column_; }
+using SceneError = JsonFileError;
 
- private:
-  std::filesystem::path file_;
-  int line_, column_;
-};
-
-// Loads and validates one scene file. `exercise` defaults to the name of the
-// folder above scenes/. Throws SceneError.
+// Loads and validates one scene file (the schema: docs/scenes.md). `exercise`
+// is the name of the folder above scenes/. Throws SceneError.
 Scene loadScene(const std::filesystem::path& file);
+// The same for a scene's text, as if it were the file `file` (relative paths in
+// it start at file's folder): how an edited scene is checked.
+Scene loadSceneText(const std::filesystem::path& file, std::string text);
 
 // An exercise's grading defaults (exercises/NN_name/grading.json) for a scene
 // file, public or held-out; the file may be absent (then the built-in ones).
