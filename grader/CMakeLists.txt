@@ -12,6 +12,7 @@ add_library(shadelab_grader STATIC
   src/isolation/process.cpp
   src/isolation/jail.cpp
   src/isolation/result_codec.cpp
+  src/isolation/render_caught.cpp
   src/isolation/fork_engine.cpp
   src/isolation/sandbox.cpp
   src/isolation/worker.cpp

@@ -4,7 +4,7 @@
 shadelab_add_test(viewer_core_tests viewer_core_test.cpp viewer_state_test.cpp
   LABELS viewer
   LIBS shadelab::viewer_core)
-add_dependencies(viewer_core_tests shadelab_exercises)
+add_dependencies(viewer_core_tests shadelab_exercises shadelab)  # shadelab: the report the viewer is checked against
 
 # The window under Xvfb: screenshots against `shadelab render`, edits, build errors.
 # Each case starts its own Xvfb and compiles or renders, so the timeout is longer.

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -105,6 +106,28 @@ TEST(ViewerStateRender, AStubThatThrowsNotImplementedIsAFailedRenderThatNamesIt)
   EXPECT_FALSE(state->shown().comparison.has_value());
   EXPECT_EQ(state->status()["render"]["ok"], false);
   EXPECT_EQ(state->status()["render"]["message"], a.error);
+}
+
+// One ladder (grader::renderCaught): the window's message for a failed render is
+// the one `shadelab grade` reports. (The grader runs as a program: forking its
+// workers from a process that has rendered already would hang in Mesa.)
+TEST(ViewerStateRender, TheWindowSaysWhatTheGraderReportsAboutTheSameFailure) {
+  if (!fs::exists(kStubs)) GTEST_SKIP() << "build shadelab_exercises first";
+  auto state = started(optionsFor({kScene}, kStubs));
+  state->render(false);
+  ASSERT_FALSE(state->shown().actual.image);
+
+  const fs::path json = fs::temp_directory_path() / ("shadelab-viewer-grade-" + std::to_string(getpid()) + ".json");
+  const std::string command = (kBuild / "shadelab").string() + " grade --sandbox none --scenes " + kScene +
+                              " --impl " + kStubs.string() + " --json " + json.string() + " > /dev/null 2>&1";
+  ASSERT_NE(std::system(command.c_str()), -1);
+  std::ifstream in(json);
+  ASSERT_TRUE(in) << command;
+  const auto report = nlohmann::json::parse(in);
+  fs::remove(json);
+  ASSERT_EQ(report["scenes"].size(), 1u);
+  EXPECT_EQ(report["scenes"][0]["status"], "not implemented");
+  EXPECT_EQ(state->shown().actual.error, report["scenes"][0]["message"]);
 }
 
 TEST(ViewerStateRender, AModuleThatDoesNotLoadIsTheRendersMessage) {

@@ -3,7 +3,7 @@
 #include "scene_edit.h"
 #include "scene_writer.h"
 
-#include "shadelab/student_error.h"
+#include "shadelab/grader/render_caught.h"
 
 #include <unistd.h>
 
@@ -53,24 +53,17 @@ bool SceneSlot::modified() const {
 }
 
 Rendered renderWith(const Scene& scene, const Implementation& impl) {
+  grader::CaughtRender caught = grader::renderCaught(scene, impl);
   Rendered out;
-  try {
-    RenderResult r = renderScene(scene, impl);
+  if (caught.outcome == grader::Outcome::Rendered) {
+    RenderResult& r = caught.render;
     out.image = std::move(r.image);
     out.milliseconds = r.milliseconds;
     out.renderer = r.gl.renderer;
     out.gl_errors = std::move(r.gl_errors);
     out.numeric = r.numeric;
-  } catch (const NotImplemented& e) {
-    out.error = e.function() + " is not implemented yet (it still throws NotImplemented)";
-  } catch (const StudentError& e) {
-    out.error = std::string("your code broke its contract: ") + e.what();
-  } catch (const GlError& e) {
-    out.error = std::string("GL: ") + e.what();
-  } catch (const std::exception& e) {
-    out.error = std::string("exception while rendering: ") + e.what();
-  } catch (...) {
-    out.error = "the code threw something that is not a std::exception";
+  } else {
+    out.error = std::move(caught.message);
   }
   out.calls = Implementation::takeCalls();
   return out;

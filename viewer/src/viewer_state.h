@@ -48,7 +48,8 @@ struct SceneSlot {
   bool modified() const;
 };
 
-// One render with one implementation, student code's failures caught.
+// One render with one implementation, student code's failures caught and named
+// as the grader names them (grader::renderCaught).
 struct Rendered {
   std::optional<Image> image;
   std::string error;  // why there is no image

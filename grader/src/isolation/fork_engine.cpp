@@ -9,7 +9,7 @@
 #include "isolation/result_codec.h"
 
 #include "shadelab/gl_context.h"
-#include "shadelab/student_error.h"
+#include "shadelab/grader/render_caught.h"
 
 #include <fcntl.h>
 #include <grp.h>
@@ -171,29 +171,10 @@ void limit(int resource, rlim_t soft, rlim_t hard) {
   try {
     auto impl = Implementation::load(options.module);
     impl->recordCalls();
-    try {
-      r.render = renderScene(scene, *impl);
-      r.outcome = Outcome::Rendered;
-    } catch (const NotImplemented& e) {
-      r.outcome = Outcome::NotImplemented;
-      r.message = e.function() + " is not implemented (it still throws NotImplemented)";
-    } catch (const StudentError& e) {
-      r.outcome = Outcome::StudentError;
-      r.message = e.what();
-    } catch (const GlError& e) {
-      r.outcome = Outcome::FrameworkError;
-      r.message = e.what();
-    } catch (const std::bad_alloc&) {
-      r.outcome = Outcome::OutOfMemory;
-      r.message = "ran out of memory: an allocation failed at the " +
-                  std::to_string(setup.address_space >> 30) + " GiB address-space limit (std::bad_alloc)";
-    } catch (const std::exception& e) {
-      r.outcome = Outcome::StudentError;
-      r.message = std::string("exception while rendering: ") + e.what();
-    } catch (...) {
-      r.outcome = Outcome::StudentError;
-      r.message = "student code threw something that is not a std::exception";
-    }
+    CaughtRender caught = renderCaught(scene, *impl, setup.address_space);
+    r.outcome = caught.outcome;
+    r.message = std::move(caught.message);
+    r.render = std::move(caught.render);
   } catch (const std::bad_alloc&) {
     r.outcome = Outcome::OutOfMemory;
     r.message = "ran out of memory while loading the implementation (std::bad_alloc)";
