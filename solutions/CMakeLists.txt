@@ -15,9 +15,10 @@ target_compile_options(shadelab_solutions_traced PRIVATE -finstrument-functions
 # Its hooks, not glibc's no-op ones of the same name, must receive its calls.
 target_link_options(shadelab_solutions_traced PRIVATE -Wl,-Bsymbolic-functions)
 
-# One module per known mistake: the reference with that one bug (mistakes.h).
+# One module per known mistake: the reference with that one bug (each solution
+# file's mistake("Name") tests; docs/mistakes.md).
 # The names come from mistakes.json, the catalogue the grader reads, so the two
-# cannot drift apart; the e2e test checks that mistakes.h's list matches it.
+# cannot drift apart; the e2e test checks that the names the solutions test match it.
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/mistakes.json")
 file(READ "${CMAKE_CURRENT_SOURCE_DIR}/mistakes.json" _mistakes_json)
 string(JSON _mistake_count ERROR_VARIABLE _mistakes_error LENGTH "${_mistakes_json}")
@@ -29,6 +30,6 @@ math(EXPR _last "${_mistake_count} - 1")
 foreach(_index RANGE ${_last})
   string(JSON mistake MEMBER "${_mistakes_json}" ${_index})
   shadelab_add_implementation(shadelab_mistake_${mistake} ${SHADELAB_SOLUTION_SOURCES})
-  target_compile_definitions(shadelab_mistake_${mistake} PRIVATE SHADELAB_MISTAKE=${mistake})
+  target_compile_definitions(shadelab_mistake_${mistake} PRIVATE SHADELAB_MISTAKE="${mistake}")
   add_dependencies(shadelab_mistakes shadelab_mistake_${mistake})
 endforeach()

@@ -165,6 +165,7 @@ shadelab_add_test(declarations_tests
 shadelab_add_test(submission_tests
   grader/archive_test.cpp
   grader/gradebook_test.cpp
+  grader/compile_error_test.cpp
   LABELS grader
   LIBS shadelab::grader LibArchive::LibArchive)
 target_include_directories(submission_tests PRIVATE "${PROJECT_SOURCE_DIR}/grader/src")

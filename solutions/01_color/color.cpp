@@ -1,14 +1,36 @@
 // Exercise 01 - Color: reference solution (instructors only).
 #include "shadelab/api/ex01_color.h"
-#include "../gl_primitive.h"
-
-#include "../mistakes.h"
 
 #include <GL/gl.h>
 
 #include <cmath>
+#include <string_view>
 
 namespace shadelab::ex01 {
+
+// Each solution file stands alone (it compiles when submitted as is): its
+// helpers live here, not in a shared header.
+namespace {
+
+// The glBegin mode of a mesh's primitive kind.
+GLenum beginMode(PrimitiveKind kind) {
+  switch (kind) {
+    case PrimitiveKind::Triangles: return GL_TRIANGLES;
+    case PrimitiveKind::Quads: return GL_QUADS;
+    case PrimitiveKind::Polygon: return GL_POLYGON;
+  }
+  return GL_TRIANGLES;
+}
+
+// Known student mistakes (docs/mistakes.md): solutions/CMakeLists.txt builds
+// one module per name in solutions/mistakes.json with SHADELAB_MISTAKE="Name".
+// In the normal build no name matches and every mistake("...") compiles away.
+#ifndef SHADELAB_MISTAKE
+#define SHADELAB_MISTAKE ""
+#endif
+constexpr bool mistake(std::string_view name) { return name == SHADELAB_MISTAKE; }
+
+}  // namespace
 
 void drawParallelogram(const float color[3]) {
   glBegin(GL_QUADS);
@@ -21,7 +43,7 @@ void drawParallelogram(const float color[3]) {
 }
 
 void drawColoredMesh3f(const Mesh& mesh) {
-  glBegin(solutions::beginMode(mesh.primitive));
+  glBegin(beginMode(mesh.primitive));
   for (std::uint32_t i : mesh.indices) {
     const Color4& c = mesh.colors[i];
     glColor3f(c.r, c.g, c.b);
@@ -32,7 +54,7 @@ void drawColoredMesh3f(const Mesh& mesh) {
 }
 
 void drawColoredMesh3ub(const Mesh& mesh) {
-  glBegin(solutions::beginMode(mesh.primitive));
+  glBegin(beginMode(mesh.primitive));
   for (std::uint32_t i : mesh.indices) {
     const Color4& c = mesh.colors[i];
     glColor3ub(floatToUnorm8(c.r), floatToUnorm8(c.g), floatToUnorm8(c.b));
@@ -53,7 +75,7 @@ std::uint8_t floatToUnorm8(float c) {
 float unorm8ToFloat(std::uint8_t b) { return static_cast<float>(b) / 255.0f; }
 
 int provokingVertex(PrimitiveKind kind, int vertexCount) {
-  if (mistake(Mistake::WrongProvokingVertex)) return 0;  // "the first vertex", as the lecture simplifies
+  if (mistake("WrongProvokingVertex")) return 0;  // "the first vertex", as the lecture simplifies
   return kind == PrimitiveKind::Polygon ? 0 : vertexCount - 1;
 }
 

@@ -1,15 +1,37 @@
 // Exercise 02 - Lighting: reference solution (instructors only).
 #include "shadelab/api/ex02_lighting.h"
-#include "../gl_primitive.h"
-
-#include "../mistakes.h"
 
 #include <GL/gl.h>
 
 #include <algorithm>
 #include <cmath>
+#include <string_view>
 
 namespace shadelab::ex02 {
+
+// Each solution file stands alone (it compiles when submitted as is): its
+// helpers live here, not in a shared header.
+namespace {
+
+// The glBegin mode of a mesh's primitive kind.
+GLenum beginMode(PrimitiveKind kind) {
+  switch (kind) {
+    case PrimitiveKind::Triangles: return GL_TRIANGLES;
+    case PrimitiveKind::Quads: return GL_QUADS;
+    case PrimitiveKind::Polygon: return GL_POLYGON;
+  }
+  return GL_TRIANGLES;
+}
+
+// Known student mistakes (docs/mistakes.md): solutions/CMakeLists.txt builds
+// one module per name in solutions/mistakes.json with SHADELAB_MISTAKE="Name".
+// In the normal build no name matches and every mistake("...") compiles away.
+#ifndef SHADELAB_MISTAKE
+#define SHADELAB_MISTAKE ""
+#endif
+constexpr bool mistake(std::string_view name) { return name == SHADELAB_MISTAKE; }
+
+}  // namespace
 
 namespace {
 constexpr float kPi = 3.14159265358979323846f;
@@ -26,20 +48,20 @@ float power(float x, float s) { return s == 0.0f ? 1.0f : std::pow(x, s); }
 }  // namespace
 
 Vec3 reflect(const Vec3& l, const Vec3& n) {
-  if (mistake(Mistake::ReflectSignFlipped)) return l - 2.0f * glm::dot(n, l) * n;
+  if (mistake("ReflectSignFlipped")) return l - 2.0f * glm::dot(n, l) * n;
   return -l + 2.0f * glm::dot(n, l) * n;
 }
 
 float lambert(const Vec3& n, const Vec3& l) { return std::max(glm::dot(n, l), 0.0f); }
 
 float phongSpecular(const Vec3& n, const Vec3& l, const Vec3& v, float shininess) {
-  if (!(glm::dot(n, l) > 0.0f) && !mistake(Mistake::NoNlGate)) return 0.0f;
+  if (!(glm::dot(n, l) > 0.0f) && !mistake("NoNlGate")) return 0.0f;
   return power(std::max(glm::dot(reflect(l, n), v), 0.0f), shininess);
 }
 
 float blinnSpecular(const Vec3& n, const Vec3& l, const Vec3& v, float shininess) {
-  if (!(glm::dot(n, l) > 0.0f) && !mistake(Mistake::NoNlGate)) return 0.0f;
-  const Vec3 h = mistake(Mistake::UnnormalizedHalfVector) ? l + v : safeNormalize(l + v);
+  if (!(glm::dot(n, l) > 0.0f) && !mistake("NoNlGate")) return 0.0f;
+  const Vec3 h = mistake("UnnormalizedHalfVector") ? l + v : safeNormalize(l + v);
   return power(std::max(glm::dot(n, h), 0.0f), shininess);
 }
 
@@ -49,7 +71,7 @@ float spotlightFactor(const Vec3& light_to_point, const Vec3& spot_direction, fl
   if (cutoff_degrees == 180.0f) return 1.0f;
   const float c = glm::dot(light_to_point, safeNormalize(spot_direction));
   const float cutoff_radians =
-      mistake(Mistake::SpotCutoffDegreesAsRadians) ? cutoff_degrees : cutoff_degrees * kPi / 180.0f;
+      mistake("SpotCutoffDegreesAsRadians") ? cutoff_degrees : cutoff_degrees * kPi / 180.0f;
   if (!(c >= std::cos(cutoff_radians))) return 0.0f;
   return power(std::max(c, 0.0f), exponent);
 }
@@ -62,7 +84,7 @@ Color4 shade(const SurfacePoint& point, const Material& m, const std::vector<Lig
   const Vec3 scene_color = Vec3(m.emission) + Vec3(m.ambient) * Vec3(model.ambient);
   Vec3 c = scene_color;
   // c = (m_e + m_a s_a + sum ...) f(d): the scene color inside the first light's attenuation x spot
-  if (mistake(Mistake::AttenuationOnEmission) && !lights.empty()) c = Vec3(0.0f);
+  if (mistake("AttenuationOnEmission") && !lights.empty()) c = Vec3(0.0f);
   for (const Light& light : lights) {
     Vec3 l;
     float factor = 1.0f;  // attenuation x spot
@@ -77,11 +99,11 @@ Color4 shade(const SurfacePoint& point, const Material& m, const std::vector<Lig
                spotlightFactor(-l, light.spot_direction, light.spot_exponent, light.spot_cutoff);
     }
     const float diffuse = lambert(n, l);
-    const bool blinn = (specular == SpecularModel::Blinn) != mistake(Mistake::PhongBlinnSwapped);
+    const bool blinn = (specular == SpecularModel::Blinn) != mistake("PhongBlinnSwapped");
     const float spec = blinn ? blinnSpecular(n, l, v, m.shininess) : phongSpecular(n, l, v, m.shininess);
     Vec3 terms = Vec3(m.ambient) * Vec3(light.ambient) + diffuse * Vec3(m.diffuse) * Vec3(light.diffuse) +
                  spec * Vec3(m.specular) * Vec3(light.specular);
-    if (mistake(Mistake::AttenuationOnEmission) && &light == &lights.front()) terms += scene_color;
+    if (mistake("AttenuationOnEmission") && &light == &lights.front()) terms += scene_color;
     c += factor * terms;
   }
   c = glm::clamp(c, Vec3(0.0f), Vec3(1.0f));
@@ -106,14 +128,14 @@ std::vector<Vec3> smoothNormals(const Mesh& mesh) {
 }
 
 Mat3 normalMatrix(const Mat4& modelview) {
-  if (mistake(Mistake::NormalMatrixNotInverse)) return Mat3(modelview);
+  if (mistake("NormalMatrixNotInverse")) return Mat3(modelview);
   return glm::transpose(glm::inverse(Mat3(modelview)));
 }
 
 void enableLighting(int light_count) {
   glEnable(GL_LIGHTING);
   for (int i = 0; i < light_count; ++i) glEnable(GL_LIGHT0 + i);
-  if (!mistake(Mistake::NormalizeNotEnabled)) glEnable(GL_NORMALIZE);
+  if (!mistake("NormalizeNotEnabled")) glEnable(GL_NORMALIZE);
 }
 
 void setLightModel(const LightModel& model) {
@@ -145,7 +167,7 @@ void setMaterial(const Material& m) {
 }
 
 void drawLitMesh(const Mesh& mesh) {
-  glBegin(solutions::beginMode(mesh.primitive));
+  glBegin(beginMode(mesh.primitive));
   for (std::uint32_t i : mesh.indices) {
     const Vec3& n = mesh.normals[i];
     glNormal3f(n.x, n.y, n.z);

@@ -1,8 +1,5 @@
 // Exercise 03 - Texture: reference solution (instructors only).
 #include "shadelab/api/ex03_texture.h"
-#include "../gl_primitive.h"
-
-#include "../mistakes.h"
 
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
@@ -10,9 +7,34 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string_view>
 #include <cstdlib>
 
 namespace shadelab::ex03 {
+
+// Each solution file stands alone (it compiles when submitted as is): its
+// helpers live here, not in a shared header.
+namespace {
+
+// The glBegin mode of a mesh's primitive kind.
+GLenum beginMode(PrimitiveKind kind) {
+  switch (kind) {
+    case PrimitiveKind::Triangles: return GL_TRIANGLES;
+    case PrimitiveKind::Quads: return GL_QUADS;
+    case PrimitiveKind::Polygon: return GL_POLYGON;
+  }
+  return GL_TRIANGLES;
+}
+
+// Known student mistakes (docs/mistakes.md): solutions/CMakeLists.txt builds
+// one module per name in solutions/mistakes.json with SHADELAB_MISTAKE="Name".
+// In the normal build no name matches and every mistake("...") compiles away.
+#ifndef SHADELAB_MISTAKE
+#define SHADELAB_MISTAKE ""
+#endif
+constexpr bool mistake(std::string_view name) { return name == SHADELAB_MISTAKE; }
+
+}  // namespace
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
@@ -68,7 +90,7 @@ int wrapIndex(long long i, int size, WrapMode mode) {
   switch (mode) {
     case WrapMode::Repeat:
       // i % n keeps the sign of i in C++; abs() "fixes" it, mirroring -1 to 1 instead of n - 1
-      if (mistake(Mistake::RepeatWrongForNegative)) return static_cast<int>(std::llabs(i % n));
+      if (mistake("RepeatWrongForNegative")) return static_cast<int>(std::llabs(i % n));
       return static_cast<int>(((i % n) + n) % n);
     case WrapMode::ClampToEdge: return static_cast<int>(std::clamp(i, 0LL, n - 1));
     case WrapMode::MirroredRepeat: {
@@ -81,13 +103,13 @@ int wrapIndex(long long i, int size, WrapMode mode) {
 }
 
 Color4 sampleNearest(const Texture& t, const Vec2& st, WrapMode ws, WrapMode wt, const Color4& border) {
-  const double shift = mistake(Mistake::NearestHalfTexelOff) ? 0.5 : 0.0;  // round(s W) instead of floor
+  const double shift = mistake("NearestHalfTexelOff") ? 0.5 : 0.0;  // round(s W) instead of floor
   return fetch(t, floorIndex(finiteOrZero(st.x) * t.width + shift, t.width),
                floorIndex(finiteOrZero(st.y) * t.height + shift, t.height), ws, wt, border);
 }
 
 Color4 sampleBilinear(const Texture& t, const Vec2& st, WrapMode ws, WrapMode wt, const Color4& border) {
-  const double half = mistake(Mistake::BilinearNoHalfTexel) ? 0.0 : 0.5;
+  const double half = mistake("BilinearNoHalfTexel") ? 0.0 : 0.5;
   const double u = finiteOrZero(st.x) * t.width - half, v = finiteOrZero(st.y) * t.height - half;
   const long long i0 = floorIndex(u, t.width), j0 = floorIndex(v, t.height);
   const float a = static_cast<float>(u - std::floor(u)), b = static_cast<float>(v - std::floor(v));
@@ -123,7 +145,7 @@ float levelOfDetail(const Vec2& dx, const Vec2& dy, int width, int height) {
 Color4 sampleTexture(const std::vector<Texture>& levels, const SamplerState& s, const Vec2& given,
                      float lambda) {
   // t flipped "because images start at the top"; but row 0 of a GL texture is already t = 0
-  const Vec2 st = mistake(Mistake::FlippedV) ? Vec2(given.x, 1.0f - given.y) : given;
+  const Vec2 st = mistake("FlippedV") ? Vec2(given.x, 1.0f - given.y) : given;
   if (!(lambda > 0.0f)) return sampleWith(s.mag, levels[0], st, s);
   const int last = static_cast<int>(levels.size()) - 1;
   switch (s.mip) {
@@ -267,7 +289,7 @@ void setTextureEnvironment(EnvMode mode) {
 }
 
 void drawTexturedMesh(const Mesh& mesh) {
-  glBegin(solutions::beginMode(mesh.primitive));
+  glBegin(beginMode(mesh.primitive));
   for (std::uint32_t i : mesh.indices) {
     const Vec2& uv = mesh.texcoords[i];
     glTexCoord2f(uv.x, uv.y);

@@ -31,15 +31,13 @@ void writeText(const fs::path& file, const std::string& text) {
   std::ofstream(file) << text;
 }
 
-// A student's exercises/ folder: the solutions' sources (with their shared
-// headers), each file optionally with lines put in front.
+// A student's exercises/ folder: the solutions' sources as they are (each
+// stands alone), each file optionally with lines put in front.
 fs::path solutionsCopy(const fs::path& into, const std::map<std::string, std::string>& prefix = {}) {
   for (const char* file : {"01_color/color.cpp", "02_lighting/lighting.cpp", "03_texture/texture.cpp"}) {
     const auto it = prefix.find(file);
     writeText(into / "exercises" / file, (it == prefix.end() ? "" : it->second) + readText(kRoot / "solutions" / file));
   }
-  for (const char* header : {"mistakes.h", "gl_primitive.h"})
-    fs::copy_file(kRoot / "solutions" / header, into / "exercises" / header);
   return into;
 }
 
@@ -66,7 +64,8 @@ std::map<std::string, std::vector<std::string>> gradebook(const fs::path& out) {
 std::pair<std::string, double> result(const std::map<std::string, std::vector<std::string>>& book, const std::string& id) {
   const auto it = book.find(id);
   if (it == book.end()) return {"missing", -1};
-  return {it->second.at(1), std::stod(it->second.at(it->second.size() - 3))};
+  const std::string& total = it->second.at(it->second.size() - 3);
+  return {it->second.at(1), total.empty() ? -1 : std::stod(total)};  // empty: not graded (the status says why)
 }
 
 std::set<std::string> filesUnder(const fs::path& dir) {
@@ -106,11 +105,11 @@ TEST(Batch, ClassOfGoodStubBuggyBrokenAndCheatingSubmissions) {
   // Three buggy solutions: one known mistake each.
   for (const char* m : {"WrongProvokingVertex", "NoNlGate", "FlippedV"})
     solutionsCopy(subs / (std::string("buggy_") + m),
-                  {{"01_color/color.cpp", std::string("#define SHADELAB_MISTAKE ") + m + "\n"},
-                   {"02_lighting/lighting.cpp", std::string("#define SHADELAB_MISTAKE ") + m + "\n"},
-                   {"03_texture/texture.cpp", std::string("#define SHADELAB_MISTAKE ") + m + "\n"}});
-  // A syntax error, as a zip.
-  solutionsCopy(dir / "carol_src", {{"01_color/color.cpp", "int broken(\n"}});
+                  {{"01_color/color.cpp", std::string("#define SHADELAB_MISTAKE \"") + m + "\"\n"},
+                   {"02_lighting/lighting.cpp", std::string("#define SHADELAB_MISTAKE \"") + m + "\"\n"},
+                   {"03_texture/texture.cpp", std::string("#define SHADELAB_MISTAKE \"") + m + "\"\n"}});
+  // A syntax error in one file, as a zip: only that exercise scores 0.
+  solutionsCopy(dir / "carol_src", {{"02_lighting/lighting.cpp", "int broken(\n"}});
   ASSERT_EQ(run("cd " + (dir / "carol_src").string() + " && cmake -E tar cf " + (subs / "carol.zip").string() +
                 " --format=zip exercises"),
             0);
@@ -133,13 +132,24 @@ TEST(Batch, ClassOfGoodStubBuggyBrokenAndCheatingSubmissions) {
   const double full = std::stod(book.at("alice").at(book.at("alice").size() - 2));
   EXPECT_EQ(alice, full) << "the solutions earn full marks\n" << r.output;
   EXPECT_EQ(result(book, "bob"), std::make_pair(std::string("graded"), 0.0)) << "the stubs earn nothing";
-  EXPECT_EQ(result(book, "carol").first, "compile error");
-  EXPECT_EQ(result(book, "carol").second, 0);
+  // Columns: student, status, then points and maximum per exercise (sorted).
+  const auto& carol = book.at("carol");
+  EXPECT_EQ(carol.at(1), "compile error in 02_lighting/lighting.cpp");
+  EXPECT_EQ(carol.at(2), book.at("alice").at(2)) << "exercise 01 compiled: full marks";
+  EXPECT_EQ(carol.at(4), "0.00") << "exercise 02 did not compile";
+  EXPECT_EQ(carol.at(5), book.at("alice").at(5));
+  EXPECT_EQ(carol.at(6), book.at("alice").at(6)) << "exercise 03 compiled: full marks";
+  const nlohmann::json carol_results = readJson(out / "students/carol/report/results.json");
+  for (const auto& scene : carol_results["scenes"]) {
+    const bool in_02 = scene["id"].get<std::string>().rfind("02_lighting/", 0) == 0;
+    EXPECT_EQ(scene["status"] == "compile error", in_02) << scene.dump();
+    if (in_02) EXPECT_NE(scene["message"].get<std::string>().find("lighting.cpp:"), std::string::npos) << scene.dump();
+  }
   EXPECT_NE(readText(out / "students/carol/compile.log").find("error"), std::string::npos)
       << "the compiler's own words are kept for the student";
   EXPECT_TRUE(fs::exists(out / "students/carol/compile.html"));
-  EXPECT_EQ(result(book, "mallory").first, "compile error") << "solutions/ is invisible to the compiler\n"
-                                                            << readText(out / "students/mallory/compile.log");
+  EXPECT_EQ(result(book, "mallory").first, "compile error in 01_color/color.cpp")
+      << "solutions/ is invisible to the compiler\n" << readText(out / "students/mallory/compile.log");
   EXPECT_LT(result(book, "buggy_WrongProvokingVertex").second, full) << "a flat-shading scene catches it";
   for (const char* m : {"NoNlGate", "FlippedV"})
     EXPECT_LT(result(book, std::string("buggy_") + m).second, full) << m << ": its unit tests or scenes catch it";
@@ -343,7 +353,7 @@ TEST(Batch, TheCompilerAndTheUnitTestsSeeOnlyTheSubmission) {
   const std::map<std::string, std::string> includes = {
       {"eve", "#include \"" + secret.string() + "\"\n"},
       {"trudy", "asm(\".incbin \\\"" + std::string(SHADELAB_BUILD_DIR) + "/modules/shadelab_solutions.so\\\"\");\n"},
-      {"peer", "#include \"" + (subs / "alice/exercises/01_color/color.cpp").string() + "\"\n#include \"../../../alice/exercises/gl_primitive.h\"\n"},
+      {"peer", "#include \"" + (subs / "alice/exercises/01_color/color.cpp").string() + "\"\n#include \"../../../alice/exercises/02_lighting/lighting.cpp\"\n"},
       {"mallory", "#include \"" + (kRoot / "solutions/01_color/color.cpp").string() + "\"\n"}};
   for (const auto& [id, line] : includes) solutionsCopy(subs / id, {{"01_color/color.cpp", line}});
   // The forger: exercise 01 from the hostile corpus (stubs that forge reports).
@@ -365,7 +375,7 @@ TEST(Batch, TheCompilerAndTheUnitTestsSeeOnlyTheSubmission) {
   EXPECT_EQ(result(book, "alice").first, "graded") << r.output;
   for (const auto& [id, line] : includes) {
     const std::string log = readText(out / "students" / id / "compile.log");
-    EXPECT_EQ(result(book, id).first, "compile error") << id << ":\n" << log;
+    EXPECT_EQ(result(book, id).first, "compile error in 01_color/color.cpp") << id << ":\n" << log;
     EXPECT_TRUE(log.find("No such file") != std::string::npos || log.find("file not found") != std::string::npos)
         << id << ":\n" << log;
     EXPECT_EQ(log.find("secret_" + tag), std::string::npos) << id << ": the root-only file reached the log";

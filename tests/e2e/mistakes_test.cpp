@@ -1,6 +1,6 @@
-// A reference solution with one deliberate bug (solutions/mistakes.h) must fail
-// the scenes that bug affects and pass every other one.
-#include "../../solutions/mistakes.h"
+// A reference solution with one deliberate bug (a mistake("Name") test in a
+// solution file, docs/mistakes.md) must fail the scenes that bug affects and
+// pass every other one.
 #include "cli_support.h"
 #include "shadelab/scene.h"
 
@@ -174,12 +174,25 @@ TEST(Mistakes, RepeatWrongForNegativeFailsOnlyCppRepeatScenes) {
   });
 }
 
-// One list: the enum in mistakes.h, the catalogue the grader reads
+// The names the solution files test with mistake("Name"), each once.
+std::set<std::string> mistakesInSolutions() {
+  std::set<std::string> names;
+  const std::regex call(R"re(mistake\("(\w*)"\))re");
+  for (const char* file : {"01_color/color.cpp", "02_lighting/lighting.cpp", "03_texture/texture.cpp"}) {
+    std::ifstream in(fs::path(SHADELAB_SOURCE_ROOT) / "solutions" / file);
+    const std::string text(std::istreambuf_iterator<char>(in), {});
+    for (std::sregex_iterator it(text.begin(), text.end(), call), end; it != end; ++it) names.insert((*it)[1].str());
+  }
+  return names;
+}
+
+// One list: the names the solutions test, the catalogue the grader reads
 // (solutions/mistakes.json, from which CMake builds the modules), the built
-// modules and the tests above name the same mistakes.
-TEST(Mistakes, CatalogueEnumModulesAndTestsAgree) {
+// modules and the tests above name the same mistakes. A misspelt name in a
+// solution would build a module without the bug; this catches it.
+TEST(Mistakes, CatalogueSolutionsModulesAndTestsAgree) {
   if (!haveSolutions()) GTEST_SKIP() << "no solutions/ (student kit)";
-  std::vector<std::string> in_enum(std::begin(shadelab::kMistakeNames), std::end(shadelab::kMistakeNames));
+  const std::set<std::string> in_solutions = mistakesInSolutions();
   std::ifstream in(fs::path(SHADELAB_SOURCE_ROOT) / "solutions" / "mistakes.json");
   ASSERT_TRUE(in) << "solutions/mistakes.json is missing";
   const auto catalogue = nlohmann::ordered_json::parse(in);
@@ -195,7 +208,8 @@ TEST(Mistakes, CatalogueEnumModulesAndTestsAgree) {
     EXPECT_TRUE(std::regex_search(entry["hint"].get<std::string>(), tag)) << name << "'s hint names no task tag (EXn.m)";
     EXPECT_TRUE(fs::exists(moduleFile("shadelab_mistake_" + name))) << name << ": no module built";
   }
-  EXPECT_EQ(in_enum, in_json) << "mistakes.h's SHADELAB_MISTAKES and mistakes.json list different names or orders";
+  EXPECT_EQ(in_solutions, std::set<std::string>(in_json.begin(), in_json.end()))
+      << "the solutions' mistake(\"Name\") tests and mistakes.json name different mistakes";
   EXPECT_GE(in_json.size(), 10u);
 
   const std::set<std::string> names(in_json.begin(), in_json.end());

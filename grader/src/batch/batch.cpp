@@ -198,24 +198,62 @@ class Progress {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
-void writeCompileReport(const fs::path& dir, const std::string& id, const std::string& log) {
+void writeCompileReport(const fs::path& dir, const std::string& id, const std::string& log, bool whole) {
+  const std::string headline = whole ? "Your submission did not compile" : "Part of your submission did not compile";
+  const std::string consequence = whole ? "Every scene scores 0 until it does."
+                                        : "The exercises whose file did not compile score 0 until it does; the others "
+                                          "were graded as usual.";
   std::string html = "<!doctype html><html lang=\"en\"><meta charset=\"utf-8\"><title>" + detail::escapeMarkup(id) +
                      ": did not compile</title><body style=\"font:15px system-ui;max-width:1000px;margin:auto\">"
-                     "<h1>Your submission did not compile</h1><p>Every scene scores 0 until it does. The compiler "
+                     "<h1>" + headline + "</h1><p>" + consequence + " The compiler "
                      "said:</p><pre style=\"background:#f3f4f6;padding:12px;overflow:auto\">";
   html += detail::escapeMarkup(log);
   html += "</pre></body></html>\n";
   writeFileAtomically(dir / "compile.html", html);
 }
 
+// The status of a submission whose module linked with some sources' stubs.
+std::string partlyCompiled(const std::vector<detail::SourceFailure>& failed) {
+  std::string status = "compile error in ";
+  for (std::size_t i = 0; i < failed.size(); ++i) status += (i ? " and " : "") + failed[i].source;
+  return status;
+}
+
+// The scenes and unit-test groups of an exercise whose source did not compile
+// (its stub stood in for it) score 0 and say why.
+void markCompileErrors(GradeRun& run, const std::vector<detail::SourceFailure>& failed) {
+  const auto failureOf = [&](const std::string& exercise) -> const detail::SourceFailure* {
+    for (const auto& f : failed)
+      if (f.exercise == exercise) return &f;
+    return nullptr;
+  };
+  run.points = 0;
+  for (auto& scene : run.scenes) {
+    if (const auto* f = failureOf(scene.entry.exercise)) {
+      scene.status = Status::CompileError;
+      scene.message = f->source + " did not compile (compile.log): " + f->first_error;
+      scene.points = 0;
+    }
+    run.points += scene.points;
+  }
+  for (auto& unit : run.unit_groups) {
+    if (const auto* f = failureOf(unit.exercise)) {
+      unit.status = "compile error";
+      unit.message = f->source + " did not compile (compile.log)";
+      unit.points = 0;
+    }
+    run.points += unit.points;
+  }
+}
+
 // Grades one built submission (or, when it did not build, the stubs in its
 // place) and writes its report and record.
 void gradeOne(const BatchOptions& o, const std::string& id, const std::string& hash, const std::string& status,
-              const std::string& log, const fs::path& module, const fs::path& student, double build_seconds) {
+              const detail::BuildResult& build, const fs::path& student) {
   // A submission that does not build is graded as the stubs, so that its
   // report lists every scene and its maximum, each with 0 points.
   GradeOptions g{o.root, id, o.workers, o.patterns, /*include_held_out=*/true, student / "report", {}};
-  g.workers.module = module.empty() ? o.build_dir / "modules" / "shadelab_exercises.so" : module;
+  g.workers.module = build.ok ? build.module : o.build_dir / "modules" / "shadelab_exercises.so";
   if (o.unit_tests) g.unit_tests_dir = o.build_dir / "tests";
   GradeRun run = grade(g);
   if (status == "compile error") {
@@ -226,11 +264,14 @@ void gradeOne(const BatchOptions& o, const std::string& id, const std::string& h
     }
     for (auto& unit : run.unit_groups) unit.status = "compile error", unit.points = 0;
     run.points = 0;
-    writeCompileReport(student, id, log);
+    writeCompileReport(student, id, build.log, /*whole=*/true);
+  } else if (!build.failed.empty()) {
+    markCompileErrors(run, build.failed);
+    writeCompileReport(student, id, build.log, /*whole=*/false);
   }
   writeReportFolder(run, student / "report");
   Record record = recordOf(id, hash, status, run);
-  record.build_seconds = build_seconds;
+  record.build_seconds = build.seconds;
   record.grade_seconds = run.seconds;
   writeFileAtomically(recordFile(o.out, id), record.toJson().dump(2) + "\n");
 }
@@ -286,9 +327,8 @@ int runBatch(const BatchOptions& o, std::ostream& out) {
   for (const auto& s : mine) {
     const fs::path work = fs::absolute(o.out / ".work" / s.id);
     const fs::path student = o.out / "students" / s.id;
-    std::string status = "graded", log, hash = "-";
-    fs::path module;
-    double build_seconds = 0;
+    std::string status = "graded", hash = "-";
+    detail::BuildResult build;
     // An archive or folder refused while unpacking (a link, '..', a bomb) is
     // not graded; the student's compile.log says why and how to fix it.
     fs::path exercises;
@@ -309,16 +349,16 @@ int runBatch(const BatchOptions& o, std::ostream& out) {
         progress.done(detail::printable(s.id), "unchanged since it was graded: skipped");
         continue;
       }
-      const detail::BuildResult build = detail::buildSubmission(config, exercises, work / "build");
-      log = build.log;
-      build_seconds = build.seconds;
-      if (build.ok) module = build.module; else status = "compile error";
+      build = detail::buildSubmission(config, exercises, work / "build");
+      if (!build.ok) status = "compile error";
+      else if (!build.failed.empty()) status = partlyCompiled(build.failed);
     } catch (const std::exception& e) {
       status = "compile error";
-      log = std::string("the submission cannot be read: ") + e.what() + "\n";
+      build.ok = false;
+      build.log = std::string("the submission cannot be read: ") + e.what() + "\n";
     }
     fs::create_directories(student);
-    writeFileAtomically(student / "compile.log", log);
+    writeFileAtomically(student / "compile.log", build.log);
 
     // Graded in a child process: the references it reads die with it, so the
     // next submission's workers (forked from this process) cannot find them
@@ -330,7 +370,7 @@ int runBatch(const BatchOptions& o, std::ostream& out) {
       prctl(PR_SET_PDEATHSIG, SIGKILL);  // a killed batch leaves no grading behind
       int code = 0;
       try {
-        gradeOne(o, s.id, hash, status, log, module, student, build_seconds);
+        gradeOne(o, s.id, hash, status, build, student);
       } catch (const std::exception& e) {
         std::fprintf(stderr, "%s: grading failed: %s\n", detail::printable(s.id).c_str(), e.what());
         code = 1;

@@ -65,6 +65,12 @@ CommandResult compile(const BuildConfig& c, const Paths& p, std::vector<std::str
 
 fs::path pchHeader(const Paths& p) { return fs::path(p.cache) / "shadelab_api_pch.h"; }
 
+// The object a listed source compiles to, named after its folder and file
+// (01_color/color.cpp -> 01_color_color.o), with a prefix for the stubs'.
+std::string objectName(const std::string& rel, const std::string& prefix = "") {
+  return prefix + fs::path(rel).parent_path().string() + "_" + fs::path(rel).stem().string() + ".o";
+}
+
 // The submission's listed sources and every header beside them (its own
 // helpers), or the stub for a source it lacks: plain copies, readable.
 std::string stageSources(const BuildConfig& c, const fs::path& exercises, const fs::path& into) {
@@ -97,6 +103,23 @@ std::string stageSources(const BuildConfig& c, const fs::path& exercises, const 
 
 }  // namespace
 
+std::string firstCompilerError(const std::string& output) {
+  // The student's files are named relative to their folder, system and API
+  // headers by absolute paths: an error in a header (after a broken line
+  // before its #include) is reported only when the student's file has none.
+  std::stringstream lines(output);
+  std::string first_line, first_error;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.find("error:") != std::string::npos) {
+      if (line[0] != '/') return line;
+      if (first_error.empty()) first_error = line;
+    }
+    if (first_line.empty() && !line.empty()) first_line = line;
+  }
+  if (!first_error.empty()) return first_error;
+  return first_line.empty() ? "the compiler failed without a message" : first_line;
+}
+
 BuildConfig defaultBuildConfig(const fs::path& root, const fs::path& cache) {
   BuildConfig c;
   c.compiler = SHADELAB_CXX_COMPILER;
@@ -119,6 +142,10 @@ void prepareBuildCache(const BuildConfig& c) {
   fs::create_directories(c.cache / "module");
   for (const auto& source : c.entry_sources)
     fs::copy_file(source, c.cache / "module" / source.filename(), fs::copy_options::overwrite_existing);
+  for (const auto& rel : c.sources) {  // each exercise's stub, for a source that does not compile
+    fs::create_directories((c.cache / "module" / "stubs" / rel).parent_path());
+    fs::copy_file(c.stubs / rel, c.cache / "module" / "stubs" / rel, fs::copy_options::overwrite_existing);
+  }
   for (const auto& e : fs::recursive_directory_iterator(c.cache)) makeReadable(e.path(), e.is_directory());
   const Paths p = pathsFor(c, {}, {});
   // The exercise API in one precompiled header: each submission's sources
@@ -143,6 +170,12 @@ void prepareBuildCache(const BuildConfig& c) {
     const CommandResult r = compile(c, p, {"-c", in, "-o", object}, read_only, writable, p.cache);
     if (r.exit_code != 0) throw std::runtime_error(source.string() + " does not build:\n" + r.output);
   }
+  for (const auto& rel : c.sources) {
+    const std::string object = (fs::path(p.cache) / objectName(rel, "stub_")).string();
+    const CommandResult r = compile(c, p, {"-include", pchHeader(p).string(), "-c", (fs::path(p.module) / "stubs" / rel).string(),
+                                           "-o", object}, read_only, writable, p.cache);
+    if (r.exit_code != 0) throw std::runtime_error("the stub " + rel + " does not build:\n" + r.output);
+  }
   std::ofstream(stamp) << "ok\n";
 }
 
@@ -159,31 +192,28 @@ BuildResult buildSubmission(const BuildConfig& c, const fs::path& exercises, con
       {c.cache / "include", p.include}, {c.cache / "objects", p.cache}, {src, p.src}};
   const std::vector<std::pair<fs::path, std::string>> writable = {{out, p.work}};
   std::vector<std::string> objects;
-  bool ok = true;
   for (const auto& rel : c.sources) {
     // Relative to the sources' folder: the log names the student's own paths.
-    const std::string object = (fs::path(p.work) / (fs::path(rel).parent_path().string() + "_" +
-                                                    fs::path(rel).stem().string() + ".o")).string();
+    const std::string object = (fs::path(p.work) / objectName(rel)).string();
     const CommandResult r =
         compile(c, p, {"-include", pchHeader(p).string(), "-c", rel, "-o", object}, read_only, writable, p.src);
     if (r.exit_code != 0) {
-      ok = false;
-      result.log += "$ compiling " + rel + "\n" + (r.timed_out ? "the compiler did not finish in 180 s\n" : r.output);
-    } else if (!r.output.empty()) {
-      result.log += "$ compiling " + rel + " (warnings)\n" + r.output;
+      const std::string why = r.timed_out ? "the compiler did not finish in 180 s" : firstCompilerError(r.output);
+      result.failed.push_back({rel, fs::path(rel).parent_path().string(), why});
+      result.log += "$ compiling " + rel + " (failed: its stub is used instead; its exercise scores 0)\n" +
+                    (r.timed_out ? why + "\n" : r.output);
+      objects.push_back((fs::path(p.cache) / objectName(rel, "stub_")).string());
+      continue;
     }
+    if (!r.output.empty()) result.log += "$ compiling " + rel + " (warnings)\n" + r.output;
     objects.push_back(object);
   }
-  if (ok) {
-    std::vector<std::string> link = {"-shared", "-o", (fs::path(p.work) / "module.so").string()};
-    link.insert(link.end(), objects.begin(), objects.end());
-    for (const auto& e : c.entry_sources) link.push_back((fs::path(p.cache) / (e.stem().string() + ".o")).string());
-    const CommandResult r = compile(c, p, link, read_only, writable, p.work);
-    if (r.exit_code != 0) {
-      ok = false;
-      result.log += "$ linking\n" + r.output;
-    }
-  }
+  std::vector<std::string> link = {"-shared", "-o", (fs::path(p.work) / "module.so").string()};
+  link.insert(link.end(), objects.begin(), objects.end());
+  for (const auto& e : c.entry_sources) link.push_back((fs::path(p.cache) / (e.stem().string() + ".o")).string());
+  const CommandResult linked = compile(c, p, link, read_only, writable, p.work);
+  const bool ok = linked.exit_code == 0;
+  if (!ok) result.log += "$ linking\n" + linked.output;
   // The module comes out as the grader's own file; the staging goes.
   result.module = work / "module.so";
   if (ok) {

@@ -31,19 +31,35 @@ struct BuildConfig {
 // This build of the grader: compiler, flags and sources from CMake.
 BuildConfig defaultBuildConfig(const std::filesystem::path& root, const std::filesystem::path& cache);
 
+// A source of the submission that did not compile: its stub was built in its
+// place, so the other exercises still grade (docs/batch.md, "Compile errors").
+struct SourceFailure {
+  std::string source;       // as listed: "02_lighting/lighting.cpp"
+  std::string exercise;     // its folder: "02_lighting"
+  std::string first_error;  // the compiler's first error line, or why it stopped
+};
+
 struct BuildResult {
-  bool ok = false;
+  bool ok = false;                    // the module was linked
   std::filesystem::path module;
-  std::string log;       // the compiler's own words, and which stubs were used
+  std::string log;                    // the compiler's own words, and which stubs were used
+  std::vector<SourceFailure> failed;  // sources replaced by their stubs (ok may still be true)
   double seconds = 0;
 };
 
-// Copies the API headers into config.cache and builds the entry objects and
-// the precompiled header there, unless already done. Throws
+// The first line of a compiler's output that states an error ("file:line:col:
+// error: ..." or "fatal error") in the student's own files, else in any file,
+// else the first non-empty line.
+std::string firstCompilerError(const std::string& output);
+
+// Copies the API headers into config.cache and builds the entry objects, the
+// precompiled header and each exercise's stub there, unless already done. Throws
 // std::runtime_error when the framework itself does not build.
 void prepareBuildCache(const BuildConfig& config);
 
-// Compiles the submission's sources (in `exercises`) into work/module.so.
+// Compiles each of the submission's sources (in `exercises`) on its own and
+// links work/module.so; a source that does not compile is replaced by its
+// stub's object and listed in `failed`. ok is false only when linking fails.
 BuildResult buildSubmission(const BuildConfig& config, const std::filesystem::path& exercises,
                             const std::filesystem::path& work);
 
