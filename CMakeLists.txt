@@ -25,6 +25,7 @@ add_subdirectory(exercises)
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/solutions/CMakeLists.txt")
   add_subdirectory(solutions)
 endif()
+include(cmake/ModuleRecipe.cmake)  # after framework/ and exercises/: it lists their sources
 add_subdirectory(grader)
 add_subdirectory(viewer)
 

@@ -29,6 +29,7 @@ add_library(shadelab_grader STATIC
   src/batch/unpack.cpp
   src/batch/printable.cpp
   src/batch/gradebook.cpp
+  src/batch/module_recipe.cpp
   src/batch/submission_build.cpp
   src/batch/batch.cpp
   # cli/: the student kit (main.cpp, the CLI itself, is the executable below)
@@ -38,23 +39,10 @@ target_include_directories(shadelab_grader PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/i
   PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")  # internals as "isolation/jail.h"
 target_link_libraries(shadelab_grader PUBLIC shadelab::framework PRIVATE shadelab::warnings)
 target_link_libraries(shadelab_grader PRIVATE LibArchive::LibArchive)  # submissions as .zip/.tar(.gz)
+# Batch grading compiles submissions with the build's own module recipe.
+target_link_libraries(shadelab_grader PRIVATE shadelab::module_recipe)
+target_compile_definitions(shadelab_grader PRIVATE SHADELAB_VERSION="${PROJECT_VERSION}")
 
-# Batch grading compiles submissions the way CMake compiles the exercises
-# module: the same compiler, the sources listed in exercises/CMakeLists.txt and
-# the module entry points ('|' separates list items inside a definition).
-set(_entry_names)
-foreach(source IN LISTS SHADELAB_MODULE_ENTRY_SOURCES)
-  get_filename_component(_name "${source}" NAME)
-  list(APPEND _entry_names "${_name}")
-endforeach()
-string(REPLACE ";" "|" _entry_names "${_entry_names}")
-string(REPLACE ";" "|" _exercise_sources "${SHADELAB_EXERCISE_SOURCES}")
-target_compile_definitions(shadelab_grader PRIVATE
-  SHADELAB_VERSION="${PROJECT_VERSION}"
-  SHADELAB_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
-  SHADELAB_MODULE_FLAGS="-std=c++20 -O2 -DNDEBUG -fPIC -fvisibility=hidden -Wall -Wextra"
-  SHADELAB_MODULE_ENTRY="${_entry_names}"
-  SHADELAB_EXERCISE_SOURCES="${_exercise_sources}")
 
 # The CLI lives at build/shadelab; it finds modules in build/modules/.
 add_executable(shadelab src/cli/main.cpp)

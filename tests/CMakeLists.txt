@@ -159,6 +159,7 @@ shadelab_add_test(policy_tests
 # Every declared exercise function has its contract, stub, solution, unit tests and a scene.
 shadelab_add_test(declarations_tests
   grader/declarations_test.cpp
+  grader/module_recipe_test.cpp
   LABELS grader
   LIBS shadelab::grader)
 # Submissions: archives and folders unpacked within bounds, ids, the gradebook's CSV.

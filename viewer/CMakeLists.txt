@@ -21,10 +21,9 @@ target_link_libraries(shadelab_viewer_core
   PUBLIC shadelab::grader nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE shadelab::warnings)
 
-# How the viewer compiles a student's exercises/ outside this source tree (e.g.
-# --root /tmp/copy): the same compiler, flags and module entry files as
-# cmake/ImplementationModule.cmake, one object per source, then one link.
-set(SHADELAB_VIEW_CXX "${CMAKE_CXX_COMPILER}")
+# Where this build is, for the viewer's rebuild of a student's exercises/
+# outside this source tree (e.g. --root /tmp/copy); the compiler and flags are
+# the build's module recipe (cmake/ModuleRecipe.cmake, through the grader).
 configure_file(src/build_config.h.in "${CMAKE_CURRENT_BINARY_DIR}/build_config.h.in" @ONLY)
 file(GENERATE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/generated/shadelab_view_build_config.h"
   INPUT "${CMAKE_CURRENT_BINARY_DIR}/build_config.h.in")

@@ -1,5 +1,6 @@
 #include "module_builder.h"
 
+#include "shadelab/grader/module_recipe.h"
 #include "shadelab_view_build_config.h"
 
 #include <sys/wait.h>
@@ -17,15 +18,6 @@ namespace shadelab::viewer {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::vector<std::string> splitList(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ';'))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
 
 std::string cachedSourceDir(const fs::path& build_dir) {
   std::ifstream in(build_dir / "CMakeCache.txt");
@@ -101,12 +93,14 @@ BuildSetup buildSetupFor(const fs::path& root, const fs::path& build_dir) {
                 ("shadelab-view-" + std::to_string(getuid())) /
                 std::to_string(std::hash<std::string>{}(s.root.string()));
   s.module = s.cache_dir / "shadelab_exercises.so";
-  s.compiler = SHADELAB_VIEW_CXX;
-  // As CMake compiles a module in this build (RelWithDebInfo without -g: the same code).
-  s.flags = {"-std=c++20", "-O2", "-DNDEBUG", "-fPIC", "-fvisibility=hidden", "-fdiagnostics-color=never",
-             "-Wall", "-Wextra", "-Wpedantic", "-Wshadow"};
-  for (const std::string& dir : splitList(SHADELAB_VIEW_MODULE_INCLUDES)) s.include_dirs.push_back(dir);
-  for (const std::string& file : splitList(SHADELAB_VIEW_MODULE_ENTRIES)) s.entry_sources.push_back(file);
+  // The build's own module recipe (cmake/ModuleRecipe.cmake), plus plain
+  // diagnostics: the window shows the compiler's text as it is.
+  const grader::ModuleRecipe& recipe = grader::moduleRecipe();
+  s.compiler = recipe.compiler;
+  s.flags = recipe.flags;
+  s.flags.push_back("-fdiagnostics-color=never");
+  s.include_dirs = recipe.include_dirs;
+  s.entry_sources = recipe.entry_sources;
   return s;
 }
 

@@ -7,8 +7,8 @@
 //            `cmake --build BUILD --target shadelab_exercises`, the module in
 //            BUILD/modules/, exactly what the grader loads.
 //   direct - any other root (a copy of the exercises, a student's checkout): the
-//            compiler, flags and module entry files CMake uses, one object per
-//            source under a cache folder, then one link.
+//            build's module recipe (shadelab/grader/module_recipe.h, the flags CMake
+//            uses), one object per source under a cache folder, then one link.
 #pragma once
 
 #include <chrono>

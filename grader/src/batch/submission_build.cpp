@@ -2,6 +2,7 @@
 
 #include "isolation/jail.h"
 #include "isolation/process.h"
+#include "shadelab/grader/module_recipe.h"
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -16,14 +17,6 @@ namespace shadelab::grader::detail {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::vector<std::string> split(const std::string& list) {
-  std::vector<std::string> out;
-  std::stringstream in(list);
-  for (std::string item; std::getline(in, item, '|');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
 
 // Where the compiler sees each folder: fixed paths in the jail (so that the
 // precompiled header, built in there, matches every submission's build), the
@@ -122,12 +115,13 @@ std::string firstCompilerError(const std::string& output) {
 
 BuildConfig defaultBuildConfig(const fs::path& root, const fs::path& cache) {
   BuildConfig c;
-  c.compiler = SHADELAB_CXX_COMPILER;
-  std::stringstream flags(SHADELAB_MODULE_FLAGS);
-  for (std::string flag; flags >> flag;) c.flags.push_back(flag);
+  const ModuleRecipe& recipe = moduleRecipe();
+  c.compiler = recipe.compiler;
+  c.flags = recipe.flags;
   c.include_dir = root / "framework" / "include";
-  for (const auto& s : split(SHADELAB_MODULE_ENTRY)) c.entry_sources.push_back(root / "framework" / "module" / s);
-  c.sources = split(SHADELAB_EXERCISE_SOURCES);
+  // The entry sources of the repository being graded (root), by the recipe's names.
+  for (const auto& e : recipe.entry_sources) c.entry_sources.push_back(root / "framework" / "module" / e.filename());
+  c.sources = recipe.sources;
   c.stubs = root / "exercises";
   c.cache = cache;
   return c;
