@@ -13,6 +13,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 namespace shadelab::viewer {
@@ -314,9 +315,7 @@ TEST(ViewerScripted, ARefusedThenSetIsABadEditAndAWindowIsNotScripted) {
 
 std::string readText(const fs::path& file) {
   std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 TEST(ViewerScripted, TheStatusFileIsRewrittenOnlyWhenItChangesOrWhenForced) {
