@@ -29,7 +29,7 @@ std::pair<Image, Image> pair(int size) {
 
 void compare(benchmark::State& state) {
   const auto [a, b] = pair(static_cast<int>(state.range(0)));
-  const Tolerance tolerance;
+  const grader::Tolerance tolerance;
   for (auto _ : state) benchmark::DoNotOptimize(grader::compareImages(a, b, tolerance));
   state.counters["pixels"] = double(a.width) * a.height;
 }
@@ -42,7 +42,7 @@ std::string pairFile(int size, char which) {
 
 void compareFiles(benchmark::State& state) {
   const int size = static_cast<int>(state.range(0));
-  const Tolerance tolerance;
+  const grader::Tolerance tolerance;
   for (auto _ : state) {
     const Image a = readImage(pairFile(size, 'a')), b = readImage(pairFile(size, 'b'));
     benchmark::DoNotOptimize(grader::compareImages(a, b, tolerance));

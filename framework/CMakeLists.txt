@@ -46,7 +46,6 @@ add_library(shadelab_framework STATIC
   src/scene_objects.cpp
   src/scene_lights.cpp
   src/scene_textures.cpp
-  src/scene_grading.cpp
   src/scene_writer.cpp)
 add_library(shadelab::framework ALIAS shadelab_framework)
 target_include_directories(shadelab_framework PRIVATE src

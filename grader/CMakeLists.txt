@@ -18,6 +18,7 @@ add_library(shadelab_grader STATIC
   src/isolation/worker.cpp
   # grading/: one implementation's scenes and unit tests to a verdict
   src/grading/grade.cpp
+  src/grading/tolerance.cpp
   src/grading/unit_tests.cpp
   # report/: the verdict as a table, results.json, JUnit, Gradescope, HTML
   src/report/report.cpp
@@ -42,7 +43,6 @@ target_link_libraries(shadelab_grader PRIVATE LibArchive::LibArchive)  # submiss
 # Batch grading compiles submissions with the build's own module recipe.
 target_link_libraries(shadelab_grader PRIVATE shadelab::module_recipe)
 target_compile_definitions(shadelab_grader PRIVATE SHADELAB_VERSION="${PROJECT_VERSION}")
-
 
 # The CLI lives at build/shadelab; it finds modules in build/modules/.
 add_executable(shadelab src/cli/main.cpp)

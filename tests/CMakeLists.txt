@@ -151,11 +151,13 @@ shadelab_add_test(grader_tests
   grader/compare_test.cpp
   LABELS grader
   LIBS shadelab::grader)
-# The built-in grading defaults equal the shipped and documented ones.
+# Grading policy: the built-in defaults equal the shipped and documented ones;
+# scenes' "grading" and grading.json read with located errors.
 shadelab_add_test(policy_tests
   grader/policy_test.cpp
+  grader/tolerance_test.cpp
   LABELS grader
-  LIBS shadelab::framework)
+  LIBS shadelab::grader)
 # Every declared exercise function has its contract, stub, solution, unit tests and a scene.
 shadelab_add_test(declarations_tests
   grader/declarations_test.cpp

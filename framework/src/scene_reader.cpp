@@ -142,11 +142,7 @@ Scene SceneReader::load() const {
          "\"lights\"; an unlit scene uses \"gl\" or \"phong\"");
   }
   if (auto n = member(root, "light_model")) scene.light_model = parseLightModel(*n);
-  scene.grading = defaults_;
-  if (auto n = member(root, "grading")) {
-    scene.grading = parseGrading(*this, *n, defaults_, true);
-    scene.grading_section = section(*n);
-  }
+  if (auto n = member(root, "grading")) scene.grading = section(*n);
   return scene;
 }
 
@@ -248,12 +244,12 @@ Camera SceneReader::parseCamera(const JsonNode& node, float aspect) const {
 
 Scene loadScene(const std::filesystem::path& file) {
   auto document = JsonDocument::read(file, "scene file");
-  return detail::SceneReader(std::move(document), loadGradingDefaults(gradingDefaultsFile(file))).load();
+  return detail::SceneReader(std::move(document)).load();
 }
 
 Scene loadSceneText(const std::filesystem::path& file, std::string text) {
   auto document = JsonDocument::parse(file, std::move(text));
-  return detail::SceneReader(std::move(document), loadGradingDefaults(gradingDefaultsFile(file))).load();
+  return detail::SceneReader(std::move(document)).load();
 }
 
 }  // namespace shadelab

@@ -6,7 +6,7 @@
 //   scene_objects.cpp   objects: meshes, transforms, vertex colors, texcoords
 //   scene_lights.cpp    materials, lights, the light model
 //   scene_textures.cpp  textures, texture images, the cube-map background
-//   scene_grading.cpp   "grading" and the exercises' grading.json
+// "grading" is kept as written, for the grader (shadelab/grader/tolerance.h).
 // The enum names are in shadelab/scene_names.h.
 #pragma once
 
@@ -35,8 +35,8 @@ std::string vectorText(Vec3 v);        // "(x, y, z)"
 
 class SceneReader : public JsonReader {
  public:
-  SceneReader(std::shared_ptr<const JsonDocument> document, Grading defaults)
-      : JsonReader(std::move(document), "the scene"), defaults_(std::move(defaults)) {}
+  explicit SceneReader(std::shared_ptr<const JsonDocument> document)
+      : JsonReader(std::move(document), "the scene") {}
 
   Scene load() const;
 
@@ -66,11 +66,7 @@ class SceneReader : public JsonReader {
                              textures::RowOrder order = textures::RowOrder::Texture2D) const;
   void checkPipelineNeeds(const JsonNode& root, const Scene& scene) const;
 
-  Grading defaults_;
   mutable std::size_t vertices_ = 0, texels_ = 0;
 };
-
-// The grading part of the schema (scene_grading.cpp).
-Grading parseGrading(const JsonReader& reader, const JsonNode& node, Grading base, bool allow_visibility);
 
 }  // namespace shadelab::detail

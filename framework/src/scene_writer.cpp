@@ -265,7 +265,7 @@ Json sceneJson(const Scene& scene, const fs::path& output_file) {
     for (std::size_t i = 0; i < scene.lights.size(); ++i) lights.push_back(light(scene.lights[i], i));
   }
   if (Json m = lightModel(scene.light_model); !m.empty()) out["light_model"] = std::move(m);
-  if (scene.grading_section) out["grading"] = Json::parse(scene.grading_section->value().dump());
+  if (scene.grading) out["grading"] = Json::parse(scene.grading->value().dump());
   return out;
 }
 

@@ -152,17 +152,8 @@ std::vector<std::string> differences(const Scene& a, const Scene& b) {
   d.field("light_model.ambient", a.light_model.ambient, b.light_model.ambient);
   d.field("light_model.local_viewer", a.light_model.local_viewer, b.light_model.local_viewer);
   d.field("light_model.two_side", a.light_model.two_side, b.light_model.two_side);
-  d.field("grading", a.grading_section.has_value(), b.grading_section.has_value());
-  if (a.grading_section && b.grading_section)
-    d.field("grading (as written)", a.grading_section->value(), b.grading_section->value());
-  d.field("grading.points", a.grading.points, b.grading.points);
-  d.field("grading.tolerance",
-          std::tuple(a.grading.tolerance.channel_threshold, a.grading.tolerance.position_tolerance,
-                     a.grading.tolerance.max_failing_fraction, a.grading.tolerance.max_rmse,
-                     a.grading.tolerance.zero_credit_fraction, a.grading.tolerance.why),
-          std::tuple(b.grading.tolerance.channel_threshold, b.grading.tolerance.position_tolerance,
-                     b.grading.tolerance.max_failing_fraction, b.grading.tolerance.max_rmse,
-                     b.grading.tolerance.zero_credit_fraction, b.grading.tolerance.why));
+  d.field("grading", a.grading.has_value(), b.grading.has_value());
+  if (a.grading && b.grading) d.field("grading (as written)", a.grading->value(), b.grading->value());
   return d.names();
 }
 
@@ -296,7 +287,7 @@ TEST_F(SceneRoundTripFiles, TheComparisonSeesEachChangedField) {
   EXPECT_EQ(changed([](Scene& s) { s.lights[0].quadratic_attenuation = 0; }), "lights[0].attenuation");
   EXPECT_EQ(changed([](Scene& s) { s.light_model.two_side = false; }), "light_model.two_side");
   EXPECT_EQ(changed([](Scene& s) { s.background_cube_map_images[2].cells = 8; }), "background_cube_map[2].cells");
-  EXPECT_EQ(changed([](Scene& s) { s.grading_section.reset(); }), "grading");
+  EXPECT_EQ(changed([](Scene& s) { s.grading.reset(); }), "grading");
 }
 
 // Saved into another folder, a relative texture path becomes absolute and still loads.

@@ -188,10 +188,7 @@ TEST_F(SceneLoader, EmptyObjectGivesGlDefaults) {
   EXPECT_FALSE(s.light_model.local_viewer);
   EXPECT_FALSE(s.light_model.two_side);
 
-  EXPECT_EQ(s.grading.points, 1);
-  EXPECT_EQ(s.grading.visibility, Visibility::Public);
-  EXPECT_EQ(s.grading.tolerance.channel_threshold, 1);
-  EXPECT_EQ(s.grading.tolerance.max_failing_fraction, 0);
+  EXPECT_FALSE(s.grading.has_value()) << "no \"grading\": the grader takes the exercise's defaults";
 }
 
 TEST_F(SceneLoader, ObjectDefaultsAreGlMaterialAndWhite) {
@@ -400,8 +397,7 @@ TEST_F(SceneLoader, ParsesLightsLightModelAndGrading) {
                 "spot_direction": [0, -1, 0], "spot_exponent": 128, "spot_cutoff": 45,
                 "attenuation": [0, 0.5, 0.25]}],
     "light_model": {"ambient": [0, 0, 0], "local_viewer": true, "two_side": true},
-    "grading": {"points": 2.5, "visibility": "hidden",
-                "tolerance": {"channel_threshold": 3, "max_failing_fraction": 0.01}}
+    "grading": {"points": 2.5, "tolerance": {"channel_threshold": 3}}
   })");
   ASSERT_EQ(s.lights.size(), 1u);
   const Light& l = s.lights[0];
@@ -418,10 +414,11 @@ TEST_F(SceneLoader, ParsesLightsLightModelAndGrading) {
   EXPECT_EQ(s.light_model.ambient, Color4(0, 0, 0, 1));
   EXPECT_TRUE(s.light_model.local_viewer);
   EXPECT_TRUE(s.light_model.two_side);
-  EXPECT_EQ(s.grading.points, 2.5);
-  EXPECT_EQ(s.grading.visibility, Visibility::Hidden);
-  EXPECT_EQ(s.grading.tolerance.channel_threshold, 3);
-  EXPECT_EQ(s.grading.tolerance.max_failing_fraction, 0.01);
+  // "grading" is the grader's to read (tests/grader/tolerance_test.cpp); kept as written.
+  ASSERT_TRUE(s.grading.has_value());
+  EXPECT_EQ(s.grading->value().at("points"), 2.5);
+  EXPECT_EQ(s.grading->path, "grading");
+  EXPECT_EQ(s.grading->document->valuePosition(s.grading->pointer), std::make_pair(7, 16));
 }
 
 TEST_F(SceneLoader, AcceptsGlRangeEdges) {
@@ -613,66 +610,7 @@ TEST_F(SceneLoader, RejectsBadCameras) {
   expectError(R"({"camera": {"projection": "fisheye"}})", 1, 27, {"\"orthographic\", \"perspective\""});
 }
 
-TEST_F(SceneLoader, RejectsBadGrading) {
-  expectError(R"({"grading": {"points": 0}})", 1, 24, {"grading.points", "> 0"});
-  expectError(R"({"grading": {"visibility": "secret"}})", 1, 28, {"\"public\", \"hidden\""});
-  expectError(R"({"grading": {"tolerance": {"channel_threshold": 256}}})", 1, 49,
-              {"channel_threshold", "[0, 255]"});
-  expectError(R"({"grading": {"tolerance": {"max_failing_fraction": 1.5}}})", 1, 52,
-              {"max_failing_fraction", "[0, 1]"});
-  expectError(R"({"grading": {"tolerance": {"threshold": 2}}})", 1, 28,
-              {"unknown key \"threshold\"", "grading.tolerance"});
-  expectError(R"({"grading": {"tolerance": {"position_tolerance": 5}}})", 1, 50, {"position_tolerance", "[0, 4]"});
-  expectError(R"({"grading": {"tolerance": {"max_rmse": 0}}})", 1, 40, {"max_rmse", "(0, 255]"});
-  expectError(R"({"grading": {"tolerance": {"max_failing_fraction": 0.2}}})", 1, 27,
-              {"zero_credit_fraction", "at least max_failing_fraction"});
-  expectError(R"({"grading": {"tolerance": {"why": 3}}})", 1, 35, {"grading.tolerance.why"});
-}
-
-// exercises/NN_name/grading.json holds an exercise's defaults; held-out scenes
-// in solutions/NN_name/scenes/ take the same file; a scene overrides field by field.
-TEST_F(SceneLoader, GradingDefaultsComeFromTheExercisesFileAndScenesOverrideThem) {
-  const fs::path root = root_ / "repo";
-  fs::create_directories(root / "exercises/01_color/scenes");
-  fs::create_directories(root / "solutions/01_color/scenes");
-  std::ofstream(root / "exercises/01_color/grading.json")
-      << R"({"about": "x", "grading": {"points": 3, "tolerance": {"channel_threshold": 4, "max_rmse": 5}}})";
-  std::ofstream(root / "exercises/01_color/scenes/a.json") << R"({"grading": {"tolerance": {"max_rmse": 6, "why": "w"}}})";
-  std::ofstream(root / "solutions/01_color/scenes/b.json") << R"({"grading": {"visibility": "hidden"}})";
-  const Scene a = loadScene(root / "exercises/01_color/scenes/a.json");
-  EXPECT_EQ(a.grading.points, 3);
-  EXPECT_EQ(a.grading.tolerance.channel_threshold, 4);
-  EXPECT_EQ(a.grading.tolerance.max_rmse, 6);
-  EXPECT_EQ(a.grading.tolerance.why, "w");
-  const Scene b = loadScene(root / "solutions/01_color/scenes/b.json");
-  EXPECT_EQ(b.grading.tolerance.channel_threshold, 4) << "held-out scenes use the exercise's defaults too";
-  EXPECT_EQ(b.grading.tolerance.max_rmse, 5);
-}
-
-TEST_F(SceneLoader, BadGradingDefaultsFileIsALocatedError) {
-  const fs::path root = root_ / "repo";
-  fs::create_directories(root / "exercises/01_color/scenes");
-  std::ofstream(root / "exercises/01_color/grading.json") << "{\"grading\": {\"visibility\": \"hidden\"}}";
-  std::ofstream(root / "exercises/01_color/scenes/a.json") << "{}";
-  try {
-    loadScene(root / "exercises/01_color/scenes/a.json");
-    ADD_FAILURE() << "a defaults file cannot set visibility";
-  } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("grading.json:1:"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("visibility"), std::string::npos) << e.what();
-  }
-}
-
-TEST(RepositoryGradingDefaults, EveryExerciseHasOneThatLoads) {
-  for (const auto& dir : fs::directory_iterator(fs::path(SHADELAB_SOURCE_ROOT) / "exercises")) {
-    if (!dir.is_directory()) continue;
-    const fs::path file = dir.path() / "grading.json";
-    ASSERT_TRUE(fs::exists(file)) << file;
-    const Grading g = loadGradingDefaults(file);
-    EXPECT_GT(g.points, 0) << file;
-    EXPECT_GT(g.tolerance.max_rmse, 0) << file;
-  }
-}
+// The grading policy's errors are the grader's: tests/grader/tolerance_test.cpp.
 
 TEST_F(SceneLoader, PositionsCountEscapesAndNonAsciiText) {
   // Braces, brackets, quotes and a \u escape inside strings must not confuse the
@@ -788,23 +726,6 @@ TEST_F(SceneLoader, DevicesAndFifosAreNoSceneFiles) {
     const auto run = testing::runInChild([&] { loadScene(path); });  // a hang would block the test
     ASSERT_TRUE(run.finished && run.threw) << path;
     EXPECT_EQ(run.message.rfind(path.string() + ": error: not a regular file", 0), 0u) << run.message;
-  }
-}
-
-TEST_F(SceneLoader, GradingDefaultsHaveTheSameBounds) {
-  // <root>/exercises/01_color/{grading.json, scenes/x.json}
-  const fs::path exercise = root_ / "exercises" / "01_color";
-  fs::create_directories(exercise / "scenes");
-  std::ofstream(exercise / "grading.json") << "{\"tolerance\": " << std::string(65, '[') << std::string(65, ']') << "}";
-  std::ofstream(exercise / "scenes" / "x.json") << "{}";
-  try {
-    loadScene(exercise / "scenes" / "x.json");
-    FAIL() << "a grading.json nested 66 deep was accepted";
-  } catch (const SceneError& e) {
-    EXPECT_EQ(e.file(), exercise / "grading.json");
-    EXPECT_EQ(e.line(), 1);
-    EXPECT_EQ(e.column(), 78);
-    EXPECT_NE(std::string(e.what()).find("nesting deeper than 64"), std::string::npos) << e.what();
   }
 }
 

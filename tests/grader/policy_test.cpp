@@ -2,16 +2,19 @@
 // `shadelab compare` uses without --scene), every exercise's grading.json and
 // the table in docs/grading.md must say the same. They once drifted: 0.05
 // built in against 0.01 everywhere else scored the same pair 0.82 and 0.095.
-#include "shadelab/scene.h"
+#include "shadelab/grader/tolerance.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <regex>
 #include <sstream>
+
+#include <unistd.h>
 
 namespace {
 
@@ -19,7 +22,7 @@ namespace fs = std::filesystem;
 const fs::path kRoot = SHADELAB_SOURCE_ROOT;
 
 std::map<std::string, double> builtIn() {
-  const shadelab::Tolerance t;
+  const shadelab::grader::Tolerance t;
   return {{"channel_threshold", t.channel_threshold},
           {"position_tolerance", t.position_tolerance},
           {"max_failing_fraction", t.max_failing_fraction},
@@ -41,16 +44,42 @@ TEST(GradingPolicy, BuiltInDefaultsEqualEveryExercisesGradingJson) {
   EXPECT_GT(files, 0);
 }
 
-TEST(GradingPolicy, BuiltInDefaultsEqualTheDocumentedOnes) {
+// The table in docs/grading.md: field -> default.
+std::map<std::string, double> documented() {
   std::ifstream in(kRoot / "docs/grading.md");
   std::stringstream text;
   text << in.rdbuf();
   const std::string doc = text.str();
+  std::map<std::string, double> out;
   for (const auto& [field, value] : builtIn()) {
     std::smatch m;
-    ASSERT_TRUE(std::regex_search(doc, m, std::regex("\\| `" + field + "` \\| ([0-9.]+) \\|"))) << field;
-    EXPECT_EQ(std::stod(m[1].str()), value) << "docs/grading.md: " << field;
+    if (std::regex_search(doc, m, std::regex("\\| `" + field + "` \\| ([0-9.]+) \\|"))) out[field] = std::stod(m[1].str());
   }
+  return out;
+}
+
+TEST(GradingPolicy, BuiltInDefaultsEqualTheDocumentedOnes) {
+  const auto doc = documented();
+  for (const auto& [field, value] : builtIn()) {
+    ASSERT_TRUE(doc.count(field)) << "docs/grading.md has no row for " << field;
+    EXPECT_EQ(doc.at(field), value) << "docs/grading.md: " << field;
+  }
+}
+
+// What `shadelab compare A B` (no --scene) says it used is the documented table.
+TEST(GradingPolicy, CompareWithoutASceneUsesTheDocumentedDefaults) {
+  const fs::path image = kRoot / "exercises/01_color/refs/parallelogram.png";
+  const fs::path json = fs::temp_directory_path() / ("shadelab_policy_compare_" + std::to_string(::getpid()) + ".json");
+  const std::string command = (fs::path(SHADELAB_BUILD_DIR) / "shadelab").string() + " compare " + image.string() +
+                              " " + image.string() + " --json " + json.string() + " > /dev/null";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  std::ifstream in(json);
+  const auto record = nlohmann::json::parse(in);
+  fs::remove(json);
+  const auto doc = documented();
+  ASSERT_EQ(doc.size(), builtIn().size());
+  for (const auto& [field, value] : doc) EXPECT_EQ(record.at("tolerance").at(field).get<double>(), value) << field;
+  EXPECT_EQ(record.at("max_points"), 1);
 }
 
 }  // namespace

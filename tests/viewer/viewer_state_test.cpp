@@ -171,7 +171,7 @@ TEST(ViewerStateEdits, AnEditIsComparedWithTheLiveReferenceAndResetGoesBack) {
   EXPECT_EQ(state->shown().expected_source, "reference implementation, rendered live");
   ASSERT_TRUE(state->shown().comparison);
   EXPECT_TRUE(state->shown().comparison->passed) << "the solutions against themselves";
-  const auto against_stored = grader::compareImages(*state->shown().actual.image, stored, state->slot().edited.grading.tolerance);
+  const auto against_stored = grader::compareImages(*state->shown().actual.image, stored, state->slot().grading.tolerance);
   EXPECT_FALSE(against_stored.passed) << "shininess 3 moves the highlight away from the stored image";
   EXPECT_EQ(state->status()["shininess"][0], 3.0f);
 

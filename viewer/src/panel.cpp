@@ -82,7 +82,7 @@ void renderSection(const ViewerState& state) {
 // Pass or fail as the grader scores it, and against what.
 void scoreSection(const ViewerState& state) {
   const Shown& shown = state.shown();
-  const Grading& grading = state.slot().edited.grading;
+  const grader::Grading& grading = state.slot().grading;
   if (shown.comparison) {
     const auto& t = grading.tolerance;
     if (shown.comparison->passed) ImGui::TextColored(kGreen, "PASS  %g/%g pt", grading.points, grading.points);
@@ -124,7 +124,7 @@ void viewSection(ViewerState& state) {
   if (state.view() == View::Split) ImGui::SliderFloat("split", &state.split(), 0, 1, "%.2f");
   if (state.view() == View::Difference) {
     const SceneSlot& s = state.slot();
-    const int threshold = s.loaded ? s.edited.grading.tolerance.channel_threshold : 1;
+    const int threshold = s.loaded ? s.grading.tolerance.channel_threshold : 1;
     heatLegend(threshold, threshold, "blue: within " + std::to_string(threshold) + "/255");
     ImGui::SameLine();
     heatLegend(threshold + 1, threshold, "yellow");

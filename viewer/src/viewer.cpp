@@ -178,7 +178,7 @@ void Viewer::uploadHeatmap() {
   const Shown& shown = state_.shown();
   if (shown.actual.image && shown.expected) {
     const Rgba8 h =
-        errorHeatmap(*shown.actual.image, *shown.expected, state_.slot().edited.grading.tolerance.channel_threshold);
+        errorHeatmap(*shown.actual.image, *shown.expected, state_.slot().grading.tolerance.channel_threshold);
     textures_.heat.upload(gl_, h.width, h.height, h.pixels.data());
   } else {
     textures_.heat.destroy(gl_);

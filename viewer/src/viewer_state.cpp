@@ -126,6 +126,7 @@ bool ViewerState::loadSlot(SceneSlot& s) {
   if (s.loaded || !s.load_error.empty()) return s.loaded;
   try {
     s.original = loadScene(s.entry.file);
+    s.grading = grader::sceneGrading(s.original);
     s.edited = s.original;
     for (const std::string& setting : o_.settings) applySetting(s.edited, setting);
     s.params_edited = !o_.settings.empty();
@@ -366,7 +367,7 @@ void ViewerState::render(bool camera_moving) {
   }
   shown_.comparison.reset();
   if (shown_.actual.image && shown_.expected && !dirty_expected_)
-    shown_.comparison = grader::compareImages(*shown_.actual.image, *shown_.expected, s.edited.grading.tolerance);
+    shown_.comparison = grader::compareImages(*shown_.actual.image, *shown_.expected, s.grading.tolerance);
   timings_.last_render_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   timings_.render_ms.push_back(timings_.last_render_ms);
   rendered_frame_ = frame_;

@@ -10,6 +10,7 @@
 
 #include "shadelab/grader/catalogue.h"
 #include "shadelab/grader/compare.h"
+#include "shadelab/grader/tolerance.h"
 #include "shadelab/image.h"
 #include "shadelab/implementation.h"
 #include "shadelab/render.h"
@@ -40,6 +41,7 @@ struct SceneSlot {
   bool loaded = false;
   std::string load_error;
   Scene original, edited;
+  grader::Grading grading;     // the scene's points and tolerance (shadelab/grader/tolerance.h)
   bool params_edited = false;  // a material, light or model changed (the camera and size are compared)
   bool reference_read = false;
   std::optional<Image> stored_reference;

@@ -24,8 +24,6 @@ enum class Pipeline {
   Phong,    // the framework rasterizes a G-buffer; the student's C++ shades per pixel
 };
 
-enum class Visibility { Public, Hidden };
-
 struct Camera {
   enum class Projection { Orthographic, Perspective };
   Projection projection = Projection::Orthographic;
@@ -131,24 +129,6 @@ enum class LightKind { Directional, Point, Spot };
 // GL's defaults for GL_LIGHT0 + index: LIGHT0 alone has white diffuse and specular.
 Light defaultLight(std::size_t index);
 
-// How close a render must be to its reference (docs/grading.md). Each
-// exercise's defaults live in exercises/NN_name/grading.json; a scene's
-// "grading.tolerance" overrides them field by field.
-struct Tolerance {
-  int channel_threshold = 1;           // max |actual - expected| per channel, in 8-bit steps
-  int position_tolerance = 1;          // px: a pixel also matches one within +-N px, in both images (dEQP)
-  double max_failing_fraction = 0;     // share of pixels allowed above the threshold
-  double max_rmse = 3;                 // bound on the matched RMSE, 8-bit steps: a blank image cannot pass
-  double zero_credit_fraction = 0.01;  // partial credit falls linearly to 0 at this failing share
-  std::string why;                     // why this scene departs from its exercise's defaults
-};
-
-struct Grading {
-  double points = 1;
-  Tolerance tolerance;
-  Visibility visibility = Visibility::Public;
-};
-
 struct Scene {
   std::filesystem::path file;   // the JSON file it was loaded from
   std::string name;             // file stem, e.g. "parallelogram_red"
@@ -167,9 +147,9 @@ struct Scene {
   bool lighting = false;
   std::vector<Light> lights;  // at most 8, in GL_LIGHT0.. order
   LightModel light_model;
-  Grading grading;
-  // The file's "grading" object as written, for the writer; absent when it has none.
-  std::optional<JsonSection> grading_section;
+  // The file's "grading" as written, with its place in the file: the grader reads
+  // it (shadelab/grader/tolerance.h), the writer writes it back. Absent when not given.
+  std::optional<JsonSection> grading;
 
   std::string id() const { return exercise + "/" + name; }
 };
@@ -183,10 +163,5 @@ Scene loadScene(const std::filesystem::path& file);
 // The same for a scene's text, as if it were the file `file` (relative paths in
 // it start at file's folder): how an edited scene is checked.
 Scene loadSceneText(const std::filesystem::path& file, std::string text);
-
-// An exercise's grading defaults (exercises/NN_name/grading.json) for a scene
-// file, public or held-out; the file may be absent (then the built-in ones).
-std::filesystem::path gradingDefaultsFile(const std::filesystem::path& scene_file);
-Grading loadGradingDefaults(const std::filesystem::path& file);
 
 }  // namespace shadelab

@@ -10,6 +10,8 @@
 #include "shadelab/grader/refs.h"
 #include "shadelab/grader/report.h"
 #include "shadelab/grader/sweep.h"
+#include "shadelab/grader/tolerance.h"
+#include "shadelab/scene_names.h"
 
 #include <CLI/CLI.hpp>
 
@@ -65,14 +67,15 @@ int listCommand(const Common& c, bool json, bool held_out) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& e : discoverScenes(c.root, held_out)) {
     const Scene s = loadScene(e.file);
+    const Grading grading = sceneGrading(s);
     const auto functions = referenceCalls(e);
     if (json) {
-      out.push_back({{"id", e.id()}, {"exercise", e.exercise}, {"title", s.title}, {"points", s.grading.points},
+      out.push_back({{"id", e.id()}, {"exercise", e.exercise}, {"title", s.title}, {"points", grading.points},
                      {"visibility", e.visibility == Visibility::Public ? "public" : "hidden"},
-                     {"pipeline", s.pipeline == Pipeline::Gl ? "gl" : s.pipeline == Pipeline::Phong ? "phong" : "gouraud"},
+                     {"pipeline", std::string(scene_names::nameOf(scene_names::kPipelines, s.pipeline))},
                      {"functions", functions}, {"file", e.file.string()}});
     } else {
-      std::cout << e.id() << (e.visibility == Visibility::Hidden ? " [held-out]" : "") << "  (" << s.grading.points
+      std::cout << e.id() << (e.visibility == Visibility::Hidden ? " [held-out]" : "") << "  (" << grading.points
                 << " pt)  " << s.title << "\n    calls:";
       for (const auto& f : functions) std::cout << " " << f << ";";
       std::cout << "\n";
@@ -126,16 +129,17 @@ int gradeCommand(const Common& c, const std::vector<std::string>& patterns, cons
   return run.allPassed() ? 0 : 1;
 }
 
-// Any two images, with a scene's tolerance (or the default one): the verdict,
+// Any two images, with a scene's tolerance (or the built-in one, which is the
+// documented default, docs/grading.md): the verdict,
 // the metrics and the points, for instructors checking a tolerance.
 int compareCommand(const Common& c, const std::string& actual_file, const std::string& expected_file,
                    const std::string& scene_arg, const std::string& json) {
   Tolerance tolerance;
   double max_points = 1;
   if (!scene_arg.empty()) {
-    const Scene scene = loadScene(findScene(c, scene_arg));
-    tolerance = scene.grading.tolerance;
-    max_points = scene.grading.points;
+    const Grading grading = sceneGrading(loadScene(findScene(c, scene_arg)));
+    tolerance = grading.tolerance;
+    max_points = grading.points;
   }
   const Image actual = readImage(actual_file), expected = readImage(expected_file);
   const Comparison r = compareImages(actual, expected, tolerance);

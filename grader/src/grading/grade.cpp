@@ -144,7 +144,11 @@ GradeRun grade(const GradeOptions& options) {
   run.isolation = isolationFor(options.workers);
   const auto entries = filterScenes(discoverScenes(options.root, options.include_held_out), options.patterns);
   std::vector<Scene> scenes;
-  for (const auto& e : entries) scenes.push_back(loadScene(e.file));  // a bad scene stops here, before any render
+  std::vector<Grading> gradings;
+  for (const auto& e : entries) {  // a bad scene (or its "grading") stops here, before any render
+    scenes.push_back(loadScene(e.file));
+    gradings.push_back(sceneGrading(scenes.back()));
+  }
   std::vector<const Scene*> pointers;
   for (const auto& s : scenes) pointers.push_back(&s);
   const auto rendered = renderInWorkers(pointers, options.workers);
@@ -158,8 +162,8 @@ GradeRun grade(const GradeOptions& options) {
     // What this run called; a run that stopped early (not implemented, a
     // crash) called only part of it: what the solutions' run called instead.
     g.functions = r.outcome == Outcome::Rendered ? r.called : referenceCalls(g.entry);
-    g.max_points = scene.grading.points;
-    g.tolerance = scene.grading.tolerance;
+    g.max_points = gradings[i].points;
+    g.tolerance = gradings[i].tolerance;
     g.render_ms = r.render.milliseconds;
     g.gl = r.render.gl;
     g.gl_errors = r.render.gl_errors;

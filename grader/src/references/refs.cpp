@@ -22,6 +22,7 @@ std::string stamp(const GlInfo& gl) { return gl.renderer + " | GL " + gl.version
 struct Job {
   const SceneEntry* entry;
   Scene scene;
+  Tolerance tolerance;  // the scene's (shadelab/grader/tolerance.h)
   fs::path module, file;
   std::string label;  // for the output, e.g. "02_lighting/spot_gl [specular]"
   ImageMetadata metadata;
@@ -32,12 +33,16 @@ bool isReference(const Job& job) { return job.file == job.entry->reference; }
 struct Selection {
   std::vector<SceneEntry> entries;
   std::vector<Scene> scenes;
+  std::vector<Grading> gradings;  // one per scene
 };
 
 Selection select(const RefsOptions& options) {
   Selection s;
   s.entries = filterScenes(discoverScenes(options.root, /*include_held_out=*/true), options.patterns);
-  for (const auto& e : s.entries) s.scenes.push_back(loadScene(e.file));
+  for (const auto& e : s.entries) {
+    s.scenes.push_back(loadScene(e.file));
+    s.gradings.push_back(sceneGrading(s.scenes.back()));
+  }
   return s;
 }
 
@@ -78,13 +83,13 @@ std::vector<Job> referenceJobs(const Selection& s, const RefsOptions& options, b
   std::vector<Job> jobs;
   if (include_references)
     for (std::size_t i = 0; i < s.entries.size(); ++i)
-      jobs.push_back({&s.entries[i], s.scenes[i], referenceModule(options), s.entries[i].reference, s.entries[i].id(),
+      jobs.push_back({&s.entries[i], s.scenes[i], s.gradings[i].tolerance, referenceModule(options), s.entries[i].reference, s.entries[i].id(),
                       {{"shadelab:scene", s.entries[i].id()}}});
   for (std::size_t i = 0; i < s.entries.size(); ++i) {
     const SceneEntry& e = s.entries[i];
     if (include_terms && hasTermBreakdown(s.scenes[i]))
       for (Term t : kTerms)
-        jobs.push_back({&e, isolateTerm(s.scenes[i], t), options.workers.module, termReference(e, t),
+        jobs.push_back({&e, isolateTerm(s.scenes[i], t), s.gradings[i].tolerance, options.workers.module, termReference(e, t),
                         e.id() + " [" + toString(t) + "]", {{"shadelab:scene", e.id()}, {"shadelab:term", toString(t)}}});
   }
   return jobs;
@@ -109,7 +114,7 @@ bool agrees(const Job& job, const WorkerResult& w, std::ostream& out) {
   const auto metadata = readImageMetadata(job.file);
   const auto made_by = metadata.count(kRendererKey) ? metadata.at(kRendererKey) : std::string("unknown");
   const bool same_renderer = made_by == stamp(w.render.gl);
-  Tolerance tolerance = job.scene.grading.tolerance;
+  Tolerance tolerance = job.tolerance;
   if (same_renderer) tolerance.channel_threshold = 0, tolerance.position_tolerance = 0, tolerance.max_failing_fraction = 0;
   const Comparison c = compareImages(w.render.image, readImage(job.file), tolerance);
   if (!c.passed) {
@@ -161,7 +166,7 @@ int updateReferences(const RefsOptions& options, std::ostream& out) {
       std::vector<Job> jobs;
       for (std::size_t i = 0; i < s.entries.size(); ++i) {
         removeIfPresent(mistakeReference(s.entries[i], mistake.name));
-        jobs.push_back({&s.entries[i], s.scenes[i], mistakeModule(options, mistake.name),
+        jobs.push_back({&s.entries[i], s.scenes[i], s.gradings[i].tolerance, mistakeModule(options, mistake.name),
                         mistakeReference(s.entries[i], mistake.name), s.entries[i].id() + " [" + mistake.name + "]",
                         mistakeMetadata(mistake, s.entries[i].id())});
       }
@@ -171,7 +176,7 @@ int updateReferences(const RefsOptions& options, std::ostream& out) {
       // throws or crashes on a scene simply has no image there.
       renderJobs(jobs, options.workers, out, [&](const Job& job, const WorkerResult& w) {
         if (!fs::exists(job.entry->reference)) return true;
-        if (compareImages(w.render.image, readImage(job.entry->reference), job.scene.grading.tolerance).passed)
+        if (compareImages(w.render.image, readImage(job.entry->reference), job.tolerance).passed)
           return true;
         ++kept;
         return write(job, w);
@@ -190,7 +195,7 @@ int checkReferences(const RefsOptions& options, std::ostream& out) {
     for (const KnownMistake& mistake : loadMistakeCatalogue(options.root))
       for (std::size_t i = 0; i < s.entries.size(); ++i)
         if (fs::exists(mistakeReference(s.entries[i], mistake.name)))
-          jobs.push_back({&s.entries[i], s.scenes[i], mistakeModule(options, mistake.name),
+          jobs.push_back({&s.entries[i], s.scenes[i], s.gradings[i].tolerance, mistakeModule(options, mistake.name),
                           mistakeReference(s.entries[i], mistake.name), s.entries[i].id() + " [" + mistake.name + "]",
                           {}});
   const std::size_t failures =

@@ -12,6 +12,10 @@
 
 namespace shadelab::grader {
 
+// Public scenes are graded on students' runs; held-out ones by instructors. The
+// folder decides (exercises/ or solutions/), not a key in the scene.
+enum class Visibility { Public, Hidden };
+
 struct SceneEntry {
   std::filesystem::path file;
   std::filesystem::path reference;  // the PNG it is graded against

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "shadelab/image.h"
+#include "shadelab/grader/tolerance.h"
 #include "shadelab/scene.h"
 
 #include <cstdint>
