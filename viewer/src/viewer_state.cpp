@@ -1,7 +1,7 @@
 #include "viewer_state.h"
 
 #include "scene_edit.h"
-#include "scene_writer.h"
+#include "shadelab/scene_writer.h"
 
 #include "shadelab/grader/render_caught.h"
 
