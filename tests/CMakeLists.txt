@@ -100,13 +100,18 @@ shadelab_add_implementation(hostile_color modules/hostile_color.cpp
 # The CLI end to end: run serially, each case renders every scene.
 shadelab_add_test(cli_tests
   e2e/cli_test.cpp
+  e2e/needs_test.cpp
   LABELS e2e
   LIBS shadelab::framework)
 # Exercise-01 functions that crash and hang the unit-test program itself.
 shadelab_add_implementation(hostile_units modules/hostile_units.cpp
   "${PROJECT_SOURCE_DIR}/exercises/02_lighting/lighting.cpp"
   "${PROJECT_SOURCE_DIR}/exercises/03_texture/texture.cpp")
-add_dependencies(cli_tests shadelab hostile_color hostile_units)
+# Exercise 02 with only shade() written (what a scene needs, e2e/needs_test.cpp).
+shadelab_add_implementation(shade_only modules/shade_only.cpp
+  "${PROJECT_SOURCE_DIR}/exercises/01_color/color.cpp"
+  "${PROJECT_SOURCE_DIR}/exercises/03_texture/texture.cpp")
+add_dependencies(cli_tests shadelab hostile_color hostile_units shade_only)
 # Exercise-01 functions that forge the unit-test proxy's replies from inside the server.
 shadelab_add_implementation(hostile_replies modules/hostile_replies.cpp
   "${PROJECT_SOURCE_DIR}/exercises/02_lighting/lighting.cpp"

@@ -3,6 +3,8 @@
 
 #include "shadelab/student_error.h"
 
+#include <cmath>
+
 namespace shadelab::detail {
 
 namespace {
@@ -27,6 +29,16 @@ void requireTriangles(const Object& object, const Scene& scene) {
 }
 
 }  // namespace
+
+Mat3 normalMatrixFor(const Mat4& modelview, const Ex02Table& ex) {
+  // Orthonormal columns, to well within float rounding of a composed rotation
+  // (~1e-7); a scale of 1.0001 is already 100 times outside.
+  const Mat3 m(modelview);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (std::abs(glm::dot(m[i], m[j]) - (i == j ? 1.0f : 0.0f)) > 1e-5f) return ex.normalMatrix(modelview);
+  return m;
+}
 
 Scene withStudentNormals(const Scene& scene, const Ex02Table& ex) {
   Scene out = scene;

@@ -45,7 +45,7 @@ Image renderGouraudPipeline(const GlApi& gl, const Scene& original, const Implem
   for (const Object& object : scene.objects) {
     const Mat4 modelview = view * object.transform.matrix();
     gl.glLoadMatrixf(glm::value_ptr(modelview));
-    const Mat3 normal_matrix = ex.normalMatrix(modelview);
+    const Mat3 normal_matrix = normalMatrixFor(modelview, ex);
     const Mesh& mesh = object.mesh;
     auto shadeAll = [&](bool front_facing) {
       std::vector<Color4> colors(mesh.positions.size());

@@ -106,7 +106,7 @@ Image renderPhongPipeline(const GlApi& gl, const Scene& original, const Implemen
   const Mat4 view = scene.camera.viewMatrix();
   const GBuffer g = rasterizeGBuffer(gl, scene, [&](std::size_t i) {
     const Mat4 modelview = view * scene.objects[i].transform.matrix();
-    return scene.lighting ? impl.ex02().normalMatrix(modelview) : glm::transpose(glm::inverse(Mat3(modelview)));
+    return scene.lighting ? normalMatrixFor(modelview, impl.ex02()) : glm::transpose(glm::inverse(Mat3(modelview)));
   });
   const std::vector<Light> lights = eyeSpaceLights(scene);
   std::vector<std::optional<PreparedTexture>> textures;
