@@ -181,7 +181,9 @@ TEST(ViewerSceneWriter, EveryPublicSceneRoundTripsWithEdits) {
     }
     EXPECT_EQ(back.light_model.ambient, edited.light_model.ambient);
     EXPECT_EQ(back.grading.has_value(), original.grading.has_value());
-    if (back.grading) EXPECT_EQ(back.grading->value(), original.grading->value());
+    if (back.grading) {
+      EXPECT_EQ(back.grading->value(), original.grading->value());
+    }
     EXPECT_EQ(back.title, original.title);
     ++checked;
   }
