@@ -101,6 +101,7 @@ shadelab_add_implementation(hostile_color modules/hostile_color.cpp
 shadelab_add_test(cli_tests
   e2e/cli_test.cpp
   e2e/needs_test.cpp
+  e2e/terms_test.cpp
   LABELS e2e
   LIBS shadelab::framework)
 # Exercise-01 functions that crash and hang the unit-test program itself.
@@ -111,7 +112,12 @@ shadelab_add_implementation(hostile_units modules/hostile_units.cpp
 shadelab_add_implementation(shade_only modules/shade_only.cpp
   "${PROJECT_SOURCE_DIR}/exercises/01_color/color.cpp"
   "${PROJECT_SOURCE_DIR}/exercises/03_texture/texture.cpp")
-add_dependencies(cli_tests shadelab hostile_color hostile_units shade_only)
+# The same with an unnormalised half vector: a specular that overflows to Inf.
+shadelab_add_implementation(specular_overflow modules/shade_only.cpp
+  "${PROJECT_SOURCE_DIR}/exercises/01_color/color.cpp"
+  "${PROJECT_SOURCE_DIR}/exercises/03_texture/texture.cpp")
+target_compile_definitions(specular_overflow PRIVATE SHADELAB_SPECULAR_OVERFLOWS)
+add_dependencies(cli_tests shadelab hostile_color hostile_units shade_only specular_overflow)
 # Exercise-01 functions that forge the unit-test proxy's replies from inside the server.
 shadelab_add_implementation(hostile_replies modules/hostile_replies.cpp
   "${PROJECT_SOURCE_DIR}/exercises/02_lighting/lighting.cpp"

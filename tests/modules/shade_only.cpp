@@ -3,6 +3,11 @@
 // (tests/e2e/needs_test.cpp): the framework supplies what a scene does not
 // test, such as the normal matrix of a rigid modelview. The helpers are
 // shade()'s own, as a student who wrote only shade() would have them.
+//
+// Built a second time with SHADELAB_SPECULAR_OVERFLOWS as the module
+// specular_overflow, a test fixture: h = l + v unnormalised and the exponent
+// 8 times the shininess, so that (n.h)^(8 s) is Inf wherever n.h > 2^(128 / 8 s),
+// on every highlight (the term breakdown must keep that to the specular term).
 #include "shadelab/api/ex02_lighting.h"
 
 #include <GL/gl.h>
@@ -102,9 +107,16 @@ Color4 shade(const SurfacePoint& point, const Material& m, const std::vector<Lig
     const float diffuse = std::max(glm::dot(n, l), 0.0f);
     float spec = 0.0f;
     if (glm::dot(n, l) > 0.0f) {
-      spec = specular == SpecularModel::Blinn ? power(std::max(glm::dot(n, unit(l + v)), 0.0f), m.shininess)
+#ifdef SHADELAB_SPECULAR_OVERFLOWS
+      const Vec3 h = l + v;
+      const float shininess = 8.0f * m.shininess;
+#else
+      const Vec3 h = unit(l + v);
+      const float shininess = m.shininess;
+#endif
+      spec = specular == SpecularModel::Blinn ? power(std::max(glm::dot(n, h), 0.0f), shininess)
                                               : power(std::max(glm::dot(-l + 2.0f * glm::dot(n, l) * n, v), 0.0f),
-                                                      m.shininess);
+                                                      shininess);
     }
     c += factor * (Vec3(m.ambient) * Vec3(light.ambient) + diffuse * Vec3(m.diffuse) * Vec3(light.diffuse) +
                    spec * Vec3(m.specular) * Vec3(light.specular));

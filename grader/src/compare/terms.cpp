@@ -22,7 +22,14 @@ Scene isolateTerm(const Scene& scene, Term term) {
     if (term != Term::Emission) black(m.emission);
     if (term != Term::Ambient) black(m.ambient);
     if (term != Term::Diffuse) black(m.diffuse);
-    if (term != Term::Specular) black(m.specular);
+    if (term != Term::Specular) {
+      black(m.specular);
+      // x^0 = 1: a specular that overflows to Inf at the scene's shininess
+      // would turn into NaN through its zero coefficient (Inf * 0) and spoil
+      // the other terms' renders. The reference's term images do not change:
+      // a finite specular times 0 is 0 either way.
+      m.shininess = 0;
+    }
   }
   only.name = scene.name + "." + toString(term);
   only.title = scene.title + " (" + toString(term) + " only)";
