@@ -169,6 +169,7 @@ Scene reloaded(const Scene& scene) { return loadSceneText(scene.file, sceneText(
 std::vector<fs::path> repositoryScenes() {
   std::vector<fs::path> files;
   for (const char* tree : {"exercises", "solutions"}) {
+    if (!fs::is_directory(kRoot / tree)) continue;  // a student kit has no solutions/
     for (const auto& exercise : fs::directory_iterator(kRoot / tree)) {
       const fs::path scenes = exercise.path() / "scenes";
       if (!fs::is_directory(scenes)) continue;
@@ -191,8 +192,9 @@ TEST(SceneRoundTrip, EverySceneInTheRepositoryLoadsBackTheSame) {
     ASSERT_NO_THROW(second = reloaded(first)) << sceneText(first, first.file);
     EXPECT_EQ(joined(differences(first, second)), "") << sceneText(first, first.file);
   }
-  EXPECT_GT(files.size(), 100u) << "every scene of the three exercises, public and held-out";
-  EXPECT_TRUE(held_out) << "the held-out scenes in solutions/ are part of the round trip";
+  const bool kit = !fs::is_directory(kRoot / "solutions");
+  EXPECT_GT(files.size(), kit ? 50u : 100u) << "every scene of the three exercises, public and held-out";
+  EXPECT_TRUE(held_out || kit) << "the held-out scenes in solutions/ are part of the round trip";
 }
 
 class SceneRoundTripFiles : public ::testing::Test {

@@ -149,13 +149,14 @@ TEST(GradingPolicyRepository, EveryExerciseHasDefaultsThatLoadAndEverySceneAGrad
   }
   int scenes = 0;
   for (const char* tree : {"exercises", "solutions"}) {
+    if (!fs::is_directory(root / tree)) continue;  // a student kit has no solutions/
     for (const auto& entry : fs::recursive_directory_iterator(root / tree)) {
       if (entry.path().extension() != ".json" || entry.path().parent_path().filename() != "scenes") continue;
       EXPECT_NO_THROW(sceneGrading(loadScene(entry.path()))) << entry.path();
       ++scenes;
     }
   }
-  EXPECT_GT(scenes, 100);
+  EXPECT_GT(scenes, fs::is_directory(root / "solutions") ? 100 : 50);
 }
 
 }  // namespace
