@@ -4,6 +4,7 @@ add_library(shadelab_grader STATIC
   src/references/catalogue.cpp
   src/references/refs.cpp
   src/references/mistakes.cpp
+  src/references/envelope.cpp
   # compare/: scoring one image against its reference, sweeps, per-term variants
   src/compare/compare.cpp
   src/compare/sweep.cpp

@@ -102,6 +102,7 @@ shadelab_add_test(cli_tests
   e2e/cli_test.cpp
   e2e/needs_test.cpp
   e2e/terms_test.cpp
+  e2e/variants_test.cpp
   LABELS e2e
   LIBS shadelab::framework)
 # Exercise-01 functions that crash and hang the unit-test program itself.
@@ -117,6 +118,13 @@ shadelab_add_implementation(specular_overflow modules/shade_only.cpp
   "${PROJECT_SOURCE_DIR}/exercises/01_color/color.cpp"
   "${PROJECT_SOURCE_DIR}/exercises/03_texture/texture.cpp")
 target_compile_definitions(specular_overflow PRIVATE SHADELAB_SPECULAR_OVERFLOWS)
+# A legitimate variant: exercise 02 written differently, with the solutions' 01 and 03.
+if(TARGET shadelab_solutions)
+  shadelab_add_implementation(variant_lighting modules/variant_lighting.cpp
+    "${PROJECT_SOURCE_DIR}/solutions/01_color/color.cpp"
+    "${PROJECT_SOURCE_DIR}/solutions/03_texture/texture.cpp")
+  add_dependencies(cli_tests variant_lighting)
+endif()
 add_dependencies(cli_tests shadelab hostile_color hostile_units shade_only specular_overflow)
 # Exercise-01 functions that forge the unit-test proxy's replies from inside the server.
 shadelab_add_implementation(hostile_replies modules/hostile_replies.cpp
@@ -124,8 +132,11 @@ shadelab_add_implementation(hostile_replies modules/hostile_replies.cpp
   "${PROJECT_SOURCE_DIR}/exercises/03_texture/texture.cpp")
 
 if(TARGET shadelab_solutions)
+  # Each case grades every scene, held-out ones included, with one mistake's
+  # module: about a minute alone, more beside the rest of the suite on 2 cores.
   shadelab_add_test(mistakes_tests
     e2e/mistakes_test.cpp
+    TIMEOUT 300
     LABELS e2e
     LIBS shadelab::framework)
   add_dependencies(mistakes_tests shadelab
@@ -160,6 +171,7 @@ set_tests_properties(gl_backend.unknown_is_a_usage_error PROPERTIES
 # The grader's comparison model and reports, in process.
 shadelab_add_test(grader_tests
   grader/compare_test.cpp
+  grader/envelope_test.cpp
   LABELS grader
   LIBS shadelab::grader)
 # Grading policy: the built-in defaults equal the shipped and documented ones;
@@ -232,10 +244,11 @@ if(TARGET shadelab_solutions)
   add_dependencies(hostile_tests shadelab_solutions)
 endif()
 
-# The term and mistake images (refs/terms, refs/mistakes) agree with the
-# solutions: hundreds of renders each, so one CLI call per kind.
+# The term and mistake images and the envelopes (refs/terms, refs/mistakes,
+# refs/envelopes) agree with the solutions: hundreds of renders each, so one
+# CLI call per kind.
 if(TARGET shadelab_solutions)
-  foreach(kind IN ITEMS terms mistakes)
+  foreach(kind IN ITEMS terms mistakes envelopes)
     add_test(NAME refs.check_${kind} COMMAND shadelab refs check --only ${kind})
     set_tests_properties(refs.check_${kind} PROPERTIES LABELS e2e TIMEOUT 600)
   endforeach()

@@ -270,7 +270,7 @@ int main(int argc, char** argv) {
   for (auto* cmd : {refs_update, refs_check}) {
     cmd->add_option("--scenes", refs_patterns, "only these scenes (shell patterns)");
     cmd->add_option("--only", refs_kinds, "only these kinds of image (default: all)")
-        ->check(CLI::IsMember({"references", "terms", "mistakes"}));
+        ->check(CLI::IsMember({"references", "terms", "mistakes", "envelopes"}));
     addRoot(cmd, common);
     addWorkers(cmd, common);
   }
@@ -307,7 +307,7 @@ int main(int argc, char** argv) {
       return refs_kinds.empty() || std::find(refs_kinds.begin(), refs_kinds.end(), k) != refs_kinds.end();
     };
     RefsOptions options{common.root, common.workers("solutions"), executableDir() / "modules", refs_patterns,
-                        {kind("references"), kind("terms"), kind("mistakes")}};
+                        {kind("references"), kind("terms"), kind("mistakes"), kind("envelopes")}};
     if (*refs_update) return updateReferences(options, std::cout);
     if (*refs_check) return checkReferences(options, std::cout);
   } catch (const SceneError& e) {

@@ -143,7 +143,8 @@ void decide(const Tolerance& t, bool single_colour, bool reference_single_colour
 
 }  // namespace
 
-Comparison compareImages(const Image& actual, const Image& expected, const Tolerance& tolerance) {
+Comparison compareImages(const Image& actual, const Image& expected, const Tolerance& tolerance,
+                         const Image& envelope) {
   Comparison c;
   c.width = expected.width;
   c.height = expected.height;
@@ -156,6 +157,7 @@ Comparison compareImages(const Image& actual, const Image& expected, const Toler
   plainMetrics(actual, expected, c);
   const auto a = toBytes(actual), e = toBytes(expected);
   const int w = actual.width, h = actual.height, r = tolerance.position_tolerance;
+  const bool enveloped = envelope.width == w && envelope.height == h;
   c.error_map.resize(std::size_t(w) * h);
   double squares = 0;
   std::vector<PixelDifference> failing;
@@ -166,19 +168,25 @@ Comparison compareImages(const Image& actual, const Image& expected, const Toler
       // such a pixel fails whatever the threshold, never matching a neighbour.
       const bool finite = isFinite(actual.at(x, y)) && isFinite(expected.at(x, y));
       const int in_place = finite ? pixelDistance(&a[i * 4], &e[i * 4]) : 255;
+      const int slack = enveloped ? toUnorm8(envelope.at(x, y)[0]) : 0;
+      c.stiff_pixels += slack > tolerance.channel_threshold;
       int error = in_place;
       if (!finite) {
         ++c.unmatched_in_place;
         ++c.nonfinite_pixels;
-      } else if (in_place > tolerance.channel_threshold) {
+      } else if (in_place > tolerance.channel_threshold + slack) {
         ++c.unmatched_in_place;
         if (r > 0) error = std::max(nearestDistance(a, e, w, h, x, y, r), nearestDistance(e, a, w, h, x, y, r));
+        error = std::max(0, error - slack);
+      } else {
+        error = std::max(0, error - slack);
       }
       c.error_map[i] = std::uint8_t(error);
       squares += double(error) * error;
       c.matched_max_error = std::max(c.matched_max_error, error);
       if (error > tolerance.channel_threshold || !finite) {
         ++c.failing_pixels;
+        c.failing_stiff_pixels += slack > tolerance.channel_threshold;
         failing.push_back({x, y, error, in_place, actual.color(x, y), expected.color(x, y)});
       }
     }
@@ -187,6 +195,10 @@ Comparison compareImages(const Image& actual, const Image& expected, const Toler
   c.failing_fraction = c.failing_pixels / pixels;
   c.constant_image_fraction = constantImageFraction(e, tolerance.channel_threshold);
   decide(tolerance, isSingleColour(a), isSingleColour(e), c);
+  if (!c.passed && c.failing_stiff_pixels > 0)
+    c.reason += c.failing_stiff_pixels == c.failing_pixels
+                    ? "; all of them where the scene is stiff (wide envelope): look at those pixels first"
+                    : "; " + std::to_string(c.failing_stiff_pixels) + " of them where the scene is stiff";
 
   const std::size_t keep = std::min<std::size_t>(10, failing.size());
   std::partial_sort(failing.begin(), failing.begin() + long(keep), failing.end(), [](const auto& p, const auto& q) {

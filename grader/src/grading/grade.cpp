@@ -1,5 +1,7 @@
 #include "shadelab/grader/grade.h"
 
+#include "shadelab/grader/envelope.h"
+
 #include <chrono>
 #include <cstdio>
 #include <optional>
@@ -177,7 +179,7 @@ GradeRun grade(const GradeOptions& options) {
         g.message = "no reference image " + g.entry.reference.string() + "; run `shadelab refs update`";
       } else {
         expected = readImage(g.entry.reference);
-        g.comparison = compareImages(r.render.image, *expected, g.tolerance);
+        g.comparison = compareImages(r.render.image, *expected, g.tolerance, loadEnvelope(g.entry));
         score(g);
         if (g.status == Status::Fail) g.mistake = closestMistake(r.render.image, g.comparison, g.entry, g.tolerance);
       }

@@ -2,10 +2,12 @@
 
 #include "shadelab/grader/catalogue.h"
 #include "shadelab/grader/compare.h"
+#include "shadelab/grader/envelope.h"
 #include "shadelab/grader/mistakes.h"
 #include "shadelab/grader/terms.h"
 
 #include <functional>
+#include <map>
 
 namespace shadelab::grader {
 
@@ -132,6 +134,43 @@ bool agrees(const Job& job, const WorkerResult& w, std::ostream& out) {
   return true;
 }
 
+// Each scene's perturbed renders (envelope.h), grouped per scene, in order:
+// make(entry, variants, renderer) gets the kEnvelopeVariants images of one
+// scene (a scene with a failed render is skipped, and counted as a failure).
+using MakeEnvelope = std::function<bool(const SceneEntry&, const std::vector<Image>&, const std::string&)>;
+std::size_t renderEnvelopes(const Selection& s, const RefsOptions& options, std::ostream& out, const MakeEnvelope& make) {
+  std::vector<Job> jobs;
+  for (std::size_t i = 0; i < s.entries.size(); ++i)
+    for (int v = 0; v < kEnvelopeVariants; ++v)
+      jobs.push_back({&s.entries[i], perturbedScene(s.scenes[i], v), s.gradings[i].tolerance, options.workers.module,
+                      envelopeFile(s.entries[i]), s.entries[i].id() + " [envelope " + std::to_string(v) + "]", {}});
+  std::vector<Image> variants;
+  const SceneEntry* current = nullptr;
+  return renderJobs(jobs, options.workers, out, [&](const Job& job, const WorkerResult& w) {
+    if (current != job.entry) variants.clear(), current = job.entry;
+    variants.push_back(w.render.image);
+    if (variants.size() < kEnvelopeVariants) return true;
+    return make(*job.entry, variants, stamp(w.render.gl));
+  });
+}
+
+// "02_lighting: 812 stiff pixels in 9 scenes; flagged (over 1%): a, b" per exercise.
+void reportStiffness(const std::map<std::string, std::vector<std::pair<std::string, double>>>& stiff,
+                     std::ostream& out) {
+  for (const auto& [exercise, scenes] : stiff) {
+    long scenes_with = 0;
+    std::string flagged;
+    for (const auto& [name, fraction] : scenes) {
+      scenes_with += fraction > 0;
+      if (fraction > kIllPosedStiffFraction) flagged += (flagged.empty() ? "" : ", ") + name;
+    }
+    out << exercise << ": " << scenes_with << " of " << scenes.size() << " scenes have stiff pixels (slack above the threshold)"
+        << (flagged.empty() ? "" : "; flagged (over " + std::to_string(int(kIllPosedStiffFraction * 100)) +
+                                       "% stiff): " + flagged)
+        << "\n";
+  }
+}
+
 }  // namespace
 
 int updateReferences(const RefsOptions& options, std::ostream& out) {
@@ -184,6 +223,27 @@ int updateReferences(const RefsOptions& options, std::ostream& out) {
       out << mistake.name << ": fails " << kept << " of " << jobs.size() << " scenes\n";
     }
   }
+  if (options.kinds.envelopes) {
+    std::map<std::string, std::vector<std::pair<std::string, double>>> stiff;
+    std::map<const SceneEntry*, Tolerance> tolerances;
+    for (std::size_t i = 0; i < s.entries.size(); ++i) tolerances[&s.entries[i]] = s.gradings[i].tolerance;
+    failures += renderEnvelopes(s, options, out, [&](const SceneEntry& e, const std::vector<Image>& variants,
+                                                     const std::string& renderer) {
+      if (!fs::exists(e.reference)) return true;  // no reference, no envelope
+      const Image envelope = envelopeFrom(readImage(e.reference), variants);
+      const long pixels = stiffPixels(envelope), wide = stiffPixels(envelope, tolerances.at(&e).channel_threshold);
+      stiff[e.exercise].emplace_back(e.name, double(wide) / std::max(1.0, double(envelope.width) * envelope.height));
+      removeIfPresent(envelopeFile(e));
+      if (pixels == 0) return true;
+      fs::create_directories(envelopeFile(e).parent_path());
+      writeImage(envelopeFile(e), envelope, PixelDepth::UInt8, {{"shadelab:scene", e.id()}, {kRendererKey, renderer}});
+      out << e.id() << " [envelope]: slack on " << pixels << " pixels, " << wide << " stiff (above the threshold), wrote "
+          << envelopeFile(e).string() << "\n";
+      ++written;
+      return true;
+    });
+    reportStiffness(stiff, out);
+  }
   out << written << " images written" << (failures ? ", " + std::to_string(failures) + " failures" : "") << "\n";
   return failures == 0 ? 0 : 1;
 }
@@ -198,9 +258,31 @@ int checkReferences(const RefsOptions& options, std::ostream& out) {
           jobs.push_back({&s.entries[i], s.scenes[i], s.gradings[i].tolerance, mistakeModule(options, mistake.name),
                           mistakeReference(s.entries[i], mistake.name), s.entries[i].id() + " [" + mistake.name + "]",
                           {}});
-  const std::size_t failures =
+  std::size_t failures =
       renderJobs(jobs, options.workers, out, [&](const Job& job, const WorkerResult& w) { return agrees(job, w, out); });
-  out << jobs.size() - failures << "/" << jobs.size() << " references agree with the solutions\n";
+  std::size_t checked = jobs.size();
+  if (options.kinds.envelopes) {
+    // Made from the same renders by the same renderer: equal to the bit.
+    checked += s.entries.size();
+    failures += renderEnvelopes(s, options, out, [&](const SceneEntry& e, const std::vector<Image>& variants,
+                                                     const std::string& renderer) {
+      if (!fs::exists(e.reference)) return true;
+      const auto made_by = readImageMetadata(e.reference);
+      if (!made_by.count(kRendererKey) || made_by.at(kRendererKey) != renderer) {
+        out << e.id() << " [envelope]: ok (made by another renderer: not compared)\n";
+        return true;
+      }
+      const Image made = envelopeFrom(readImage(e.reference), variants);
+      const Image stored = loadEnvelope(e);
+      const bool same = stored.empty() ? stiffPixels(made) == 0 : stored.pixels == made.pixels;
+      out << e.id() << " [envelope]: "
+          << (same ? "ok" : "FAIL: the solutions' perturbed renders no longer give " + envelopeFile(e).string() +
+                                " (run `shadelab refs update --only envelopes`)")
+          << "\n";
+      return same;
+    });
+  }
+  out << checked - failures << "/" << checked << " references agree with the solutions\n";
   return failures == 0 ? 0 : 1;
 }
 

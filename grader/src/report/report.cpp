@@ -36,7 +36,8 @@ nlohmann::json comparisonJson(const Comparison& c) {
           {"psnr", finite(c.psnr)}, {"matched_max_error", c.matched_max_error}, {"matched_rmse", c.matched_rmse},
           {"failing_pixels", c.failing_pixels}, {"failing_fraction", c.failing_fraction},
           {"unmatched_in_place", c.unmatched_in_place}, {"constant_image_fraction", c.constant_image_fraction},
-          {"zero_credit_at", c.zero_credit_at}, {"worst_pixels", worst}};
+          {"zero_credit_at", c.zero_credit_at}, {"stiff_pixels", c.stiff_pixels},
+          {"failing_stiff_pixels", c.failing_stiff_pixels}, {"worst_pixels", worst}};
 }
 
 nlohmann::json toleranceJson(const Tolerance& t) {

@@ -47,6 +47,8 @@ struct Comparison {
   double failing_fraction = 0;
   long unmatched_in_place = 0;      // above the threshold at their own position (before the neighbourhood)
   long nonfinite_pixels = 0;        // NaN or infinite in either image: always failing
+  long stiff_pixels = 0;            // pixels where the envelope allows more than the threshold
+  long failing_stiff_pixels = 0;    // failing pixels among them
   double constant_image_fraction = 0;  // failing share of the best single-colour image (the baseline)
   double zero_credit_at = 0;           // the failing share that earns no credit, after the baseline
   std::vector<PixelDifference> worst;  // largest matched errors first, at most 10
@@ -54,7 +56,11 @@ struct Comparison {
 
 };
 
-Comparison compareImages(const Image& actual, const Image& expected, const Tolerance& tolerance);
+// `envelope` (envelope.h; empty: none) widens the threshold per pixel by its
+// slack: a pixel fails only when its error exceeds threshold + slack, and the
+// error counted (map, RMSE, worst pixels) is what lies beyond the slack.
+Comparison compareImages(const Image& actual, const Image& expected, const Tolerance& tolerance,
+                         const Image& envelope = Image());
 
 // |actual - expected| scaled by `gain`, opaque; the report's difference view.
 Image differenceImage(const Image& actual, const Image& expected, float gain = 8.0f);

@@ -4,6 +4,7 @@
 //   refs/<scene>.png                   the reference the scene is graded against
 //   refs/terms/<scene>.<term>.png      lit scenes: one lighting term alone (terms.h)
 //   refs/mistakes/<scene>.<Name>.png   a known mistake's render, where it fails the scene (mistakes.h)
+//   refs/envelopes/<scene>.png         where the scene is stiff, the slack per pixel (envelope.h)
 #pragma once
 
 #include "shadelab/grader/worker.h"
@@ -16,7 +17,7 @@
 namespace shadelab::grader {
 
 struct RefsKinds {
-  bool references = true, terms = true, mistakes = true;
+  bool references = true, terms = true, mistakes = true, envelopes = true;
 };
 
 struct RefsOptions {
