@@ -109,23 +109,26 @@ shadelab_add_test(cli_tests
 shadelab_add_implementation(hostile_units modules/hostile_units.cpp
   "${PROJECT_SOURCE_DIR}/exercises/02_lighting/lighting.cpp"
   "${PROJECT_SOURCE_DIR}/exercises/03_texture/texture.cpp")
-# Exercise 02 with only shade() written (what a scene needs, e2e/needs_test.cpp).
-shadelab_add_implementation(shade_only modules/shade_only.cpp
-  "${PROJECT_SOURCE_DIR}/exercises/01_color/color.cpp"
-  "${PROJECT_SOURCE_DIR}/exercises/03_texture/texture.cpp")
-# The same with an unnormalised half vector: a specular that overflows to Inf.
-shadelab_add_implementation(specular_overflow modules/shade_only.cpp
-  "${PROJECT_SOURCE_DIR}/exercises/01_color/color.cpp"
-  "${PROJECT_SOURCE_DIR}/exercises/03_texture/texture.cpp")
-target_compile_definitions(specular_overflow PRIVATE SHADELAB_SPECULAR_OVERFLOWS)
-# A legitimate variant: exercise 02 written differently, with the solutions' 01 and 03.
+# Modules that hold correct code live in solutions/test_modules/ (instructor
+# only: the student kit leaves solutions/ out, and these tests skip there).
 if(TARGET shadelab_solutions)
-  shadelab_add_implementation(variant_lighting modules/variant_lighting.cpp
+  set(_test_modules "${PROJECT_SOURCE_DIR}/solutions/test_modules")
+  # Exercise 02 with only shade() written (what a scene needs, e2e/needs_test.cpp).
+  shadelab_add_implementation(shade_only "${_test_modules}/shade_only.cpp"
+    "${PROJECT_SOURCE_DIR}/exercises/01_color/color.cpp"
+    "${PROJECT_SOURCE_DIR}/exercises/03_texture/texture.cpp")
+  # The same with a specular that overflows to Inf (e2e/terms_test.cpp).
+  shadelab_add_implementation(specular_overflow "${_test_modules}/shade_only.cpp"
+    "${PROJECT_SOURCE_DIR}/exercises/01_color/color.cpp"
+    "${PROJECT_SOURCE_DIR}/exercises/03_texture/texture.cpp")
+  target_compile_definitions(specular_overflow PRIVATE SHADELAB_SPECULAR_OVERFLOWS)
+  # A legitimate variant: exercise 02 written differently (e2e/variants_test.cpp).
+  shadelab_add_implementation(variant_lighting "${_test_modules}/variant_lighting.cpp"
     "${PROJECT_SOURCE_DIR}/solutions/01_color/color.cpp"
     "${PROJECT_SOURCE_DIR}/solutions/03_texture/texture.cpp")
-  add_dependencies(cli_tests variant_lighting)
+  add_dependencies(cli_tests shade_only specular_overflow variant_lighting)
 endif()
-add_dependencies(cli_tests shadelab hostile_color hostile_units shade_only specular_overflow)
+add_dependencies(cli_tests shadelab hostile_color hostile_units)
 # Exercise-01 functions that forge the unit-test proxy's replies from inside the server.
 shadelab_add_implementation(hostile_replies modules/hostile_replies.cpp
   "${PROJECT_SOURCE_DIR}/exercises/02_lighting/lighting.cpp"

@@ -6,6 +6,7 @@
 using namespace e2e;
 
 TEST(Terms, AnOverflowingSpecularIsBlamedOnTheSpecularTermAlone) {
+  if (!haveSolutions()) GTEST_SKIP() << "no solutions/ (student kit): its fixture holds a correct shade()";
   const fs::path dir = tempDir("terms");
   const CommandResult run =
       runShadelab("grade --impl " + moduleFile("specular_overflow").string() +
