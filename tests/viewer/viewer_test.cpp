@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -369,8 +370,10 @@ TEST_F(ViewerTest, ASyntaxErrorIsShownInTheWindowAndFixingItReRenders) {
   fs::copy(kRoot / "exercises", root / "exercises", fs::copy_options::recursive);
   for (const auto& entry : fs::recursive_directory_iterator(kRoot / "solutions")) {
     const auto ext = entry.path().extension();
-    if (ext != ".cpp" && ext != ".h") continue;
-    const fs::path to = root / "exercises" / entry.path().lexically_relative(kRoot / "solutions");
+    const fs::path relative = entry.path().lexically_relative(kRoot / "solutions");
+    // The exercises' folders only (01_color/, ...), not the test modules beside them.
+    if ((ext != ".cpp" && ext != ".h") || !std::isdigit(static_cast<unsigned char>(relative.string()[0]))) continue;
+    const fs::path to = root / "exercises" / relative;
     fs::create_directories(to.parent_path());
     fs::copy_file(entry.path(), to, fs::copy_options::overwrite_existing);
   }
