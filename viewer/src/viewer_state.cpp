@@ -3,6 +3,7 @@
 #include "scene_edit.h"
 #include "shadelab/scene_writer.h"
 
+#include "shadelab/grader/envelope.h"
 #include "shadelab/grader/render_caught.h"
 
 #include <unistd.h>
@@ -316,8 +317,10 @@ void ViewerState::findExpected(SceneSlot& s) {
     if (!s.reference_read) {
       s.reference_read = true;
       try {
-        if (fs::exists(s.entry.reference)) s.stored_reference = readImage(s.entry.reference);
-        else s.stored_reference_error = "no reference image " + s.entry.reference.string();
+        if (fs::exists(s.entry.reference)) {
+          s.stored_reference = readImage(s.entry.reference);
+          s.envelope = grader::loadEnvelope(s.entry);
+        } else s.stored_reference_error = "no reference image " + s.entry.reference.string();
       } catch (const std::exception& e) {
         s.stored_reference_error = e.what();
       }
@@ -366,8 +369,12 @@ void ViewerState::render(bool camera_moving) {
     dirty_expected_ = false;
   }
   shown_.comparison.reset();
+  // As the grader compares: the stored reference with its envelope; a live
+  // render of an edited scene has none.
+  const bool stored = !s.modified() && s.stored_reference;
   if (shown_.actual.image && shown_.expected && !dirty_expected_)
-    shown_.comparison = grader::compareImages(*shown_.actual.image, *shown_.expected, s.grading.tolerance);
+    shown_.comparison = grader::compareImages(*shown_.actual.image, *shown_.expected, s.grading.tolerance,
+                                              stored ? s.envelope : Image());
   timings_.last_render_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   timings_.render_ms.push_back(timings_.last_render_ms);
   rendered_frame_ = frame_;

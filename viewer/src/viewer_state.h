@@ -45,6 +45,7 @@ struct SceneSlot {
   bool params_edited = false;  // a material, light or model changed (the camera and size are compared)
   bool reference_read = false;
   std::optional<Image> stored_reference;
+  Image envelope;  // its slack where the scene is stiff (shadelab/grader/envelope.h); empty: none
   std::string stored_reference_error;
 
   bool modified() const;
