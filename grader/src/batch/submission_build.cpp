@@ -65,7 +65,8 @@ std::string objectName(const std::string& rel, const std::string& prefix = "") {
 }
 
 // The submission's listed sources and every header beside them (its own
-// helpers), or the stub for a source it lacks: plain copies, readable.
+// helpers): plain copies, readable. A source it lacks is not staged; its
+// exercise's prebuilt stub object is linked instead.
 std::string stageSources(const BuildConfig& c, const fs::path& exercises, const fs::path& into) {
   std::string log;
   std::error_code ec;
@@ -79,10 +80,10 @@ std::string stageSources(const BuildConfig& c, const fs::path& exercises, const 
     fs::copy_file(it->path(), target, fs::copy_options::overwrite_existing);
   }
   for (const auto& rel : c.sources) {
-    fs::path source = exercises / rel;
-    if (!fs::is_regular_file(source) || fs::is_symlink(source)) {
+    const fs::path source = exercises / rel;
+    if (!fs::is_regular_file(source) || fs::is_symlink(source)) {  // buildSubmission links its prebuilt stub
       log += rel + ": not in the submission; the exercise's stub is used (its scenes are \"not implemented\")\n";
-      source = c.stubs / rel;
+      continue;
     }
     fs::create_directories((into / rel).parent_path());
     fs::copy_file(source, into / rel, fs::copy_options::overwrite_existing);
@@ -187,6 +188,10 @@ BuildResult buildSubmission(const BuildConfig& c, const fs::path& exercises, con
   const std::vector<std::pair<fs::path, std::string>> writable = {{out, p.work}};
   std::vector<std::string> objects;
   for (const auto& rel : c.sources) {
+    if (!fs::exists(src / rel)) {  // not submitted (stageSources said so): the stub, compiled once per run
+      objects.push_back((fs::path(p.cache) / objectName(rel, "stub_")).string());
+      continue;
+    }
     // Relative to the sources' folder: the log names the student's own paths.
     const std::string object = (fs::path(p.work) / objectName(rel)).string();
     const CommandResult r =

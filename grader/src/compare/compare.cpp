@@ -174,12 +174,12 @@ Comparison compareImages(const Image& actual, const Image& expected, const Toler
       if (!finite) {
         ++c.unmatched_in_place;
         ++c.nonfinite_pixels;
-      } else if (in_place > tolerance.channel_threshold + slack) {
-        ++c.unmatched_in_place;
-        if (r > 0) error = std::max(nearestDistance(a, e, w, h, x, y, r), nearestDistance(e, a, w, h, x, y, r));
-        error = std::max(0, error - slack);
       } else {
-        error = std::max(0, error - slack);
+        if (in_place > tolerance.channel_threshold + slack) {
+          ++c.unmatched_in_place;
+          if (r > 0) error = std::max(nearestDistance(a, e, w, h, x, y, r), nearestDistance(e, a, w, h, x, y, r));
+        }
+        error = std::max(0, error - slack);  // what lies beyond the envelope
       }
       c.error_map[i] = std::uint8_t(error);
       squares += double(error) * error;

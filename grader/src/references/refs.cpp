@@ -135,9 +135,9 @@ bool agrees(const Job& job, const WorkerResult& w, std::ostream& out) {
 }
 
 // Each scene's perturbed renders (envelope.h), grouped per scene, in order:
-// make(entry, variants, renderer) gets the kEnvelopeVariants images of one
+// make(job, variants, renderer) gets the kEnvelopeVariants images of one
 // scene (a scene with a failed render is skipped, and counted as a failure).
-using MakeEnvelope = std::function<bool(const SceneEntry&, const std::vector<Image>&, const std::string&)>;
+using MakeEnvelope = std::function<bool(const Job&, const std::vector<Image>&, const std::string&)>;
 std::size_t renderEnvelopes(const Selection& s, const RefsOptions& options, std::ostream& out, const MakeEnvelope& make) {
   std::vector<Job> jobs;
   for (std::size_t i = 0; i < s.entries.size(); ++i)
@@ -150,7 +150,7 @@ std::size_t renderEnvelopes(const Selection& s, const RefsOptions& options, std:
     if (current != job.entry) variants.clear(), current = job.entry;
     variants.push_back(w.render.image);
     if (variants.size() < kEnvelopeVariants) return true;
-    return make(*job.entry, variants, stamp(w.render.gl));
+    return make(job, variants, stamp(w.render.gl));
   });
 }
 
@@ -225,13 +225,12 @@ int updateReferences(const RefsOptions& options, std::ostream& out) {
   }
   if (options.kinds.envelopes) {
     std::map<std::string, std::vector<std::pair<std::string, double>>> stiff;
-    std::map<const SceneEntry*, Tolerance> tolerances;
-    for (std::size_t i = 0; i < s.entries.size(); ++i) tolerances[&s.entries[i]] = s.gradings[i].tolerance;
-    failures += renderEnvelopes(s, options, out, [&](const SceneEntry& e, const std::vector<Image>& variants,
+    failures += renderEnvelopes(s, options, out, [&](const Job& job, const std::vector<Image>& variants,
                                                      const std::string& renderer) {
+      const SceneEntry& e = *job.entry;
       if (!fs::exists(e.reference)) return true;  // no reference, no envelope
       const Image envelope = envelopeFrom(readImage(e.reference), variants);
-      const long pixels = stiffPixels(envelope), wide = stiffPixels(envelope, tolerances.at(&e).channel_threshold);
+      const long pixels = stiffPixels(envelope), wide = stiffPixels(envelope, job.tolerance.channel_threshold);
       stiff[e.exercise].emplace_back(e.name, double(wide) / std::max(1.0, double(envelope.width) * envelope.height));
       removeIfPresent(envelopeFile(e));
       if (pixels == 0) return true;
@@ -264,8 +263,9 @@ int checkReferences(const RefsOptions& options, std::ostream& out) {
   if (options.kinds.envelopes) {
     // Made from the same renders by the same renderer: equal to the bit.
     checked += s.entries.size();
-    failures += renderEnvelopes(s, options, out, [&](const SceneEntry& e, const std::vector<Image>& variants,
+    failures += renderEnvelopes(s, options, out, [&](const Job& job, const std::vector<Image>& variants,
                                                      const std::string& renderer) {
+      const SceneEntry& e = *job.entry;
       if (!fs::exists(e.reference)) return true;
       const auto made_by = readImageMetadata(e.reference);
       if (!made_by.count(kRendererKey) || made_by.at(kRendererKey) != renderer) {
