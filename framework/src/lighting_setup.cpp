@@ -31,13 +31,17 @@ void requireTriangles(const Object& object, const Scene& scene) {
 }  // namespace
 
 Mat3 normalMatrixFor(const Mat4& modelview, const Ex02Table& ex) {
-  // Orthonormal columns, to well within float rounding of a composed rotation
-  // (~1e-7); a scale of 1.0001 is already 100 times outside.
+  // Orthogonal columns of one length s (a rotation times s), to well within
+  // float rounding of a composed transform (~1e-7); a scale of 1.0001 along
+  // one axis is already 100 times outside.
   const Mat3 m(modelview);
+  const float s2 = (glm::dot(m[0], m[0]) + glm::dot(m[1], m[1]) + glm::dot(m[2], m[2])) / 3.0f;
+  if (!(s2 > 0) || !std::isfinite(s2)) return ex.normalMatrix(modelview);
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
-      if (std::abs(glm::dot(m[i], m[j]) - (i == j ? 1.0f : 0.0f)) > 1e-5f) return ex.normalMatrix(modelview);
-  return m;
+      if (std::abs(glm::dot(m[i], m[j]) / s2 - (i == j ? 1.0f : 0.0f)) > 1e-5f) return ex.normalMatrix(modelview);
+  // The inverse transpose of s R is R / s = m / s^2; a rotation is its own.
+  return std::abs(s2 - 1.0f) <= 1e-5f ? m : m / s2;
 }
 
 Scene withStudentNormals(const Scene& scene, const Ex02Table& ex) {

@@ -17,9 +17,11 @@ Scene withStudentNormals(const Scene& scene, const Ex02Table& ex);
 
 // The normal matrix for one object's modelview. Where its upper 3x3 is a
 // rotation (a rigid motion, the view included), that 3x3 is its own inverse
-// transpose and the framework uses it, so only a scene whose objects are
-// scaled or sheared needs the student's normalMatrix (EX2.10). Supplying the
-// rotation gives nothing of EX2.10 away: the task is the general case.
+// transpose; where it is a rotation times a uniform scale s, the inverse
+// transpose is the 3x3 over s^2. The framework uses those, so only a scene
+// whose objects are scaled unevenly or sheared needs the student's
+// normalMatrix (EX2.10). Supplying them gives nothing of EX2.10 away: the task
+// is the general case.
 Mat3 normalMatrixFor(const Mat4& modelview, const Ex02Table& ex);
 
 // Light positions through the view matrix, spot directions through its upper 3x3:

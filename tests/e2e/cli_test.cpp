@@ -2,6 +2,7 @@
 #include "cli_support.h"
 #include "shadelab/image.h"
 
+#include <algorithm>
 #include <map>
 
 using namespace e2e;
@@ -82,6 +83,29 @@ TEST(Cli, ListShowsScenesAndTheFunctionsTheyNeed) {
   EXPECT_EQ(by_id["01_color/parallelogram"]["functions"], nlohmann::json({"EX1.1 drawParallelogram"}));
   EXPECT_EQ(by_id["01_color/quad_flat_math"]["functions"], nlohmann::json({"EX1.7 provokingVertex"}));
   for (const auto& [id, s] : by_id) EXPECT_EQ(s["visibility"], "public") << id << ": held-out scenes stay hidden";
+}
+
+// Each scene says what it tests; what it tests it calls (the reference's
+// recorded calls), and "also calls" is the rest of them.
+TEST(Cli, ListSplitsWhatEachSceneTestsFromWhatItAlsoCalls) {
+  const CommandResult run = runShadelab("list --json --held-out");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto list = nlohmann::json::parse(run.output);
+  int with_also_calls = 0;
+  for (const auto& s : list) {
+    const auto& calls = s["functions"];
+    ASSERT_FALSE(s["tests"].empty()) << s["id"];
+    for (const auto& t : s["tests"])
+      EXPECT_NE(std::find(calls.begin(), calls.end(), t), calls.end())
+          << s["id"] << " says it tests " << t << ", but its reference never calls it: " << calls;
+    EXPECT_EQ(s["tests"].size() + s["also_calls"].size(), calls.size()) << s["id"];
+    with_also_calls += !s["also_calls"].empty();
+  }
+  EXPECT_GT(with_also_calls, 10) << "lit scenes also call shade()'s helpers";
+  const CommandResult text = runShadelab("list --held-out");
+  EXPECT_NE(text.output.find("02_lighting/nonuniform_scale_gouraud"), std::string::npos) << text.output;
+  EXPECT_NE(text.output.find("    tests: EX2.10 normalMatrix\n    also calls: EX2.2 lambert;"), std::string::npos)
+      << text.output;
 }
 
 TEST(Cli, UsageErrorsExitWith2) {

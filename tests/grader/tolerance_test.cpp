@@ -89,6 +89,31 @@ TEST_F(GradingPolicyReader, RejectsBadGradingWhereItIsWritten) {
   expectError(R"({"grading": {"tolerance": {"why": 3}}})", 1, 35, {"grading.tolerance.why"});
 }
 
+// "tests" names the tasks a scene grades, as declared (EX2.7 shade); the rest
+// of what it calls is "also calls".
+TEST_F(GradingPolicyReader, TestsNameDeclaredTasks) {
+  const Grading g = gradingOf(R"({"grading": {"tests": ["EX2.7 shade", "EX2.5 distanceAttenuation"]}})");
+  EXPECT_EQ(g.tests, (std::vector<std::string>{"EX2.7 shade", "EX2.5 distanceAttenuation"}));
+  EXPECT_TRUE(gradingOf("{}").tests.empty());
+  expectError(R"({"grading": {"tests": ["EX2.7 shdae"]}})", 1, 24,
+              {"unknown task", "did you mean \"EX2.7 shade\"", "\"EX2.1 reflect\""});
+  expectError(R"({"grading": {"tests": ["EX2.7"]}})", 1, 24, {"did you mean \"EX2.7 shade\""});
+  expectError(R"({"grading": {"tests": ["EX2.7 shade", "EX2.7 shade"]}})", 1, 39, {"listed twice"});
+  expectError(R"({"grading": {"tests": []}})", 1, 23, {"empty"});
+  expectError(R"({"grading": {"tests": "EX2.7 shade"}})", 1, 23, {"grading.tests", "array"});
+}
+
+TEST(CallRoles, SplitsTheCallsIntoTestedAndAlsoCalled) {
+  Grading g;
+  const std::vector<std::string> calls{"EX2.2 lambert", "EX2.7 shade", "EX2.10 normalMatrix"};
+  EXPECT_EQ(callRoles(g, calls).tests, calls);  // not stated: everything it calls is tested
+  EXPECT_TRUE(callRoles(g, calls).also_calls.empty());
+  g.tests = {"EX2.10 normalMatrix"};
+  const CallRoles roles = callRoles(g, calls);
+  EXPECT_EQ(roles.tests, g.tests);
+  EXPECT_EQ(roles.also_calls, (std::vector<std::string>{"EX2.2 lambert", "EX2.7 shade"}));
+}
+
 // Public or held-out is the scene's folder (exercises/ or solutions/), so the
 // key that once said it is an unknown key like any other.
 TEST_F(GradingPolicyReader, VisibilityIsAnUnknownKey) {
@@ -152,7 +177,9 @@ TEST(GradingPolicyRepository, EveryExerciseHasDefaultsThatLoadAndEverySceneAGrad
     if (!fs::is_directory(root / tree)) continue;  // a student kit has no solutions/
     for (const auto& entry : fs::recursive_directory_iterator(root / tree)) {
       if (entry.path().extension() != ".json" || entry.path().parent_path().filename() != "scenes") continue;
-      EXPECT_NO_THROW(sceneGrading(loadScene(entry.path()))) << entry.path();
+      Grading grading;
+      EXPECT_NO_THROW(grading = sceneGrading(loadScene(entry.path()))) << entry.path();
+      EXPECT_FALSE(grading.tests.empty()) << entry.path() << ": its \"grading\" says which tasks it \"tests\"";
       ++scenes;
     }
   }

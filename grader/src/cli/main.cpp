@@ -69,16 +69,17 @@ int listCommand(const Common& c, bool json, bool held_out) {
     const Scene s = loadScene(e.file);
     const Grading grading = sceneGrading(s);
     const auto functions = referenceCalls(e);
+    const CallRoles roles = callRoles(grading, functions);
     if (json) {
       out.push_back({{"id", e.id()}, {"exercise", e.exercise}, {"title", s.title}, {"points", grading.points},
                      {"visibility", e.visibility == Visibility::Public ? "public" : "hidden"},
                      {"pipeline", std::string(scene_names::nameOf(scene_names::kPipelines, s.pipeline))},
-                     {"functions", functions}, {"file", e.file.string()}});
+                     {"functions", functions}, {"tests", roles.tests}, {"also_calls", roles.also_calls},
+                     {"file", e.file.string()}});
     } else {
       std::cout << e.id() << (e.visibility == Visibility::Hidden ? " [held-out]" : "") << "  (" << grading.points
-                << " pt)  " << s.title << "\n    calls:";
-      for (const auto& f : functions) std::cout << " " << f << ";";
-      std::cout << "\n";
+                << " pt)  " << s.title << "\n    tests: " << joinCalls(roles.tests) << "\n";
+      if (!roles.also_calls.empty()) std::cout << "    also calls: " << joinCalls(roles.also_calls) << "\n";
     }
   }
   if (json) std::cout << out.dump(2) << "\n";

@@ -136,6 +136,17 @@ std::string termSummary(const std::vector<TermCheck>& terms) {
          (right.empty() ? "" : "; right: " + right);
 }
 
+// A stub the scene cannot do without, though it does not test it: say so, so
+// that the student sees the scene is not about that function.
+void explainNeededStub(SceneGrade& g) {
+  if (g.status != Status::NotImplemented) return;
+  for (const auto& call : g.roles.also_calls) {
+    if (!g.message.starts_with(call + " ")) continue;
+    g.message += "; this scene tests " + joinCalls(g.roles.tests) + ", but cannot render without " + call;
+    return;
+  }
+}
+
 }  // namespace
 
 GradeRun grade(const GradeOptions& options) {
@@ -164,6 +175,7 @@ GradeRun grade(const GradeOptions& options) {
     // What this run called; a run that stopped early (not implemented, a
     // crash) called only part of it: what the solutions' run called instead.
     g.functions = r.outcome == Outcome::Rendered ? r.called : referenceCalls(g.entry);
+    g.roles = callRoles(gradings[i], g.functions);
     g.max_points = gradings[i].points;
     g.tolerance = gradings[i].tolerance;
     g.render_ms = r.render.milliseconds;
@@ -172,6 +184,7 @@ GradeRun grade(const GradeOptions& options) {
     g.numeric = r.render.numeric;
     g.status = statusOf(r.outcome);
     g.message = r.message;
+    explainNeededStub(g);
     std::optional<Image> expected;
     if (r.outcome == Outcome::Rendered) {
       if (!fs::exists(g.entry.reference)) {

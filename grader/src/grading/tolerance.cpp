@@ -2,7 +2,10 @@
 // through the framework's JSON reader so errors point into the file.
 #include "shadelab/grader/tolerance.h"
 
+#include "shadelab/implementation.h"
 #include "shadelab/json_reader.h"
+
+#include <algorithm>
 
 #include <system_error>
 
@@ -40,16 +43,48 @@ Tolerance parseTolerance(const JsonReader& r, const JsonNode& node, Tolerance to
   return tolerance;
 }
 
-// {"points": > 0, "tolerance": {...}}. Public or held-out is the scene's folder,
+// One task name in "tests": a declared function's tag and name, "EX2.7 shade".
+std::string taskName(const JsonReader& r, const JsonNode& node) {
+  const std::string text = r.string(node);
+  const std::vector<std::string> declared = declaredFunctions();
+  if (std::find(declared.begin(), declared.end(), text) != declared.end()) return text;
+  // The same exercise's names when the tag's exercise is recognisable, else all.
+  const std::string prefix = text.substr(0, text.find('.') + 1);
+  std::vector<std::string_view> known;
+  for (const auto& name : declared)
+    if (name.starts_with(prefix)) known.push_back(name);
+  if (known.empty()) known.assign(declared.begin(), declared.end());
+  std::string hint = suggestion(text, known);
+  for (const auto& name : known)  // a bare tag: "EX2.7" for "EX2.7 shade"
+    if (hint.empty() && name.starts_with(text + " ")) hint = " (did you mean " + inQuotes(name) + "?)";
+  r.fail(node, "unknown task " + shown(*node) + " in " + r.name(node) + hint + "; the tasks are " + quotedList(known));
+}
+
+std::vector<std::string> taskNames(const JsonReader& r, const JsonNode& node) {
+  r.expectArray(node, "an array of the tasks the scene grades, e.g. [\"EX2.7 shade\"]");
+  std::vector<std::string> tasks;
+  for (std::size_t i = 0; i < node->size(); ++i) {
+    const JsonNode element = JsonReader::element(node, i);
+    std::string task = taskName(r, element);
+    if (std::find(tasks.begin(), tasks.end(), task) != tasks.end())
+      r.fail(element, r.name(element) + ": " + inQuotes(task) + " is listed twice");
+    tasks.push_back(std::move(task));
+  }
+  if (tasks.empty()) r.fail(node, r.name(node) + " is empty: name at least one task the scene grades");
+  return tasks;
+}
+
+// {"points": > 0, "tolerance": {...}, "tests": ["EX2.7 shade"]}. Public or held-out is the scene's folder,
 // not a key (grader/src/references/catalogue.cpp).
 Grading parseGrading(const JsonReader& r, const JsonNode& node, Grading grading) {
   r.expectObject(node, "{\"points\": 2, \"tolerance\": {\"channel_threshold\": 2}}");
-  r.checkKeys(node, {"points", "tolerance"});
+  r.checkKeys(node, {"points", "tolerance", "tests"});
   if (auto n = r.member(node, "points")) {
     grading.points = r.real(*n);
     if (!(grading.points > 0)) r.fail(*n, n->path + " must be > 0; got " + shown(**n));
   }
   if (auto t = r.member(node, "tolerance")) grading.tolerance = parseTolerance(r, *t, grading.tolerance);
+  if (auto t = r.member(node, "tests")) grading.tests = taskNames(r, *t);
   return grading;
 }
 
@@ -78,6 +113,14 @@ Grading sceneGrading(const Scene& scene) {
   if (!scene.grading) return defaults;
   const JsonReader r(scene.grading->document, "the scene");
   return parseGrading(r, r.node(*scene.grading), defaults);
+}
+
+CallRoles callRoles(const Grading& grading, const std::vector<std::string>& calls) {
+  if (grading.tests.empty()) return {calls, {}};
+  CallRoles roles{grading.tests, {}};
+  for (const auto& call : calls)
+    if (std::find(roles.tests.begin(), roles.tests.end(), call) == roles.tests.end()) roles.also_calls.push_back(call);
+  return roles;
 }
 
 }  // namespace shadelab::grader

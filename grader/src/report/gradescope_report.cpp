@@ -14,10 +14,8 @@ nlohmann::json gradescopeJson(const GradeRun& run) {
     passed += accepted;
     std::string output = std::string(toString(s.status)) + (s.message.empty() ? "" : ": " + s.message);
     if (s.mistake) output += "\nLooks like a known mistake: " + s.mistake->mistake.summary + " " + s.mistake->mistake.hint;
-    if (!s.functions.empty()) {
-      output += "\nFunctions this scene calls:";
-      for (const auto& f : s.functions) output += " " + f + ";";
-    }
+    if (!s.roles.tests.empty()) output += "\nThis scene tests: " + joinCalls(s.roles.tests);
+    if (!s.roles.also_calls.empty()) output += "\nIt also calls: " + joinCalls(s.roles.also_calls);
     tests.push_back({{"name", s.entry.id() + (s.title.empty() ? "" : ": " + s.title)},
                      {"score", s.points},
                      {"max_score", s.max_points},

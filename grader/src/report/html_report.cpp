@@ -199,12 +199,16 @@ class Page {
     worstPixels(s);
     terms(s);
     metrics(s);
-    if (!s.functions.empty()) {
-      out_ << "<p class=\"functions\">calls:";
-      for (const auto& f : s.functions) out_ << " <code>" << esc(f) << "</code>";
-      out_ << "</p>\n";
-    }
+    functions("tests:", s.roles.tests);
+    functions("also calls:", s.roles.also_calls);
     out_ << "</details></article>\n";
+  }
+
+  void functions(const char* label, const std::vector<std::string>& names) {
+    if (names.empty()) return;
+    out_ << "<p class=\"functions\">" << label;
+    for (const auto& f : names) out_ << " <code>" << esc(f) << "</code>";
+    out_ << "</p>\n";
   }
 
   void views(const SceneGrade& s) {

@@ -120,7 +120,8 @@ nlohmann::json toJson(const GradeRun& run) {
     scenes.push_back({
         {"id", s.entry.id()}, {"exercise", s.entry.exercise}, {"name", s.entry.name}, {"title", s.title},
         {"file", s.entry.file.string()}, {"visibility", s.entry.visibility == Visibility::Public ? "public" : "hidden"},
-        {"functions", s.functions}, {"status", toString(s.status)}, {"message", s.message},
+        {"functions", s.functions}, {"tests", s.roles.tests}, {"also_calls", s.roles.also_calls},
+        {"status", toString(s.status)}, {"message", s.message},
         {"points", s.points}, {"max_points", s.max_points}, {"render_ms", s.render_ms},
         {"tolerance", toleranceJson(s.tolerance)}, {"metrics", comparisonJson(s.comparison)},
         {"terms", terms}, {"mistake", mistake}, {"gl_errors", s.gl_errors}, {"files", files},

@@ -46,6 +46,7 @@ struct SceneGrade {
   SceneEntry entry;
   std::string title;
   std::vector<std::string> functions;  // what the scene calls, with tags
+  CallRoles roles;                     // of those: what it tests, what it also calls
   Status status = Status::Error;
   std::string message;                 // the reason, in words
   double points = 0, max_points = 0;

@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace shadelab::grader {
 
@@ -27,7 +28,19 @@ struct Tolerance {
 struct Grading {
   double points = 1;
   Tolerance tolerance;
+  // The tasks the scene grades, as declared ("EX2.7 shade"): what it is
+  // about. What else it calls it cannot do without (docs/grading.md, "What a
+  // scene tests"). Empty: not stated, and everything it calls counts as tested.
+  std::vector<std::string> tests;
 };
+
+// What a scene tests and what it also calls, split from the calls of a run
+// (or of the reference): `tests` as stated, else every call; `also_calls` the
+// calls that are not among them, in call order.
+struct CallRoles {
+  std::vector<std::string> tests, also_calls;
+};
+CallRoles callRoles(const Grading& grading, const std::vector<std::string>& calls);
 
 // <root>/{exercises|solutions}/NN_name/scenes/x.json -> <root>/exercises/NN_name/grading.json:
 // held-out scenes share their exercise's defaults.
