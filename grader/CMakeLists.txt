@@ -63,3 +63,8 @@ add_dependencies(shadelab shadelab_exercises)
 if(TARGET shadelab_solutions)
   add_dependencies(shadelab shadelab_solutions shadelab_solutions_traced)
 endif()
+foreach(_variant shadelab_solutions_fma shadelab_solutions_x87)  # the envelopes' code variants
+  if(TARGET ${_variant})
+    add_dependencies(shadelab ${_variant})
+  endif()
+endforeach()

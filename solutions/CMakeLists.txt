@@ -15,6 +15,19 @@ target_compile_options(shadelab_solutions_traced PRIVATE -finstrument-functions
 # Its hooks, not glibc's no-op ones of the same name, must receive its calls.
 target_link_options(shadelab_solutions_traced PRIVATE -Wl,-Bsymbolic-functions)
 
+# The reference's legitimate code variants, for the acceptance envelopes
+# (docs/grading.md, "Envelopes"; grader/include/shadelab/grader/envelope.h):
+# the same source with multiply-adds fused, and with float arithmetic in x87
+# extended precision (GCC keeps excess precision where its register allocation
+# does, so the result is fixed for a given compiler, not across compilers).
+# x86 only; `refs update` needs both.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i.86")
+  shadelab_add_implementation(shadelab_solutions_fma ${SHADELAB_SOLUTION_SOURCES})
+  target_compile_options(shadelab_solutions_fma PRIVATE -mfma -ffp-contract=fast)
+  shadelab_add_implementation(shadelab_solutions_x87 ${SHADELAB_SOLUTION_SOURCES})
+  target_compile_options(shadelab_solutions_x87 PRIVATE -mfpmath=387)
+endif()
+
 # One module per known mistake: the reference with that one bug (each solution
 # file's mistake("Name") tests; docs/mistakes.md).
 # The names come from mistakes.json, the catalogue the grader reads, so the two

@@ -72,6 +72,24 @@ Image envelopeFrom(const Image& reference, const std::vector<Image>& variants) {
   return slack;
 }
 
+bool codeVariantRunsHere(const CodeVariant& variant) {
+#if defined(__x86_64__) || defined(__i386__)
+  return !variant.needs_fma || __builtin_cpu_supports("fma");
+#else
+  (void)variant;
+  return false;  // both variants are built for x86 only
+#endif
+}
+
+bool covers(const Image& outer, const Image& inner) {
+  if (inner.empty()) return true;
+  if (outer.empty()) return stiffPixels(inner) == 0;
+  if (outer.width != inner.width || outer.height != inner.height) return false;
+  for (std::size_t i = 0; i < inner.pixels.size(); i += 4)
+    if (toUnorm8(inner.pixels[i]) > toUnorm8(outer.pixels[i])) return false;
+  return true;
+}
+
 long stiffPixels(const Image& envelope, int steps) {
   long n = 0;
   for (std::size_t i = 0; i < envelope.pixels.size(); i += 4) n += toUnorm8(envelope.pixels[i]) > steps;

@@ -134,24 +134,48 @@ bool agrees(const Job& job, const WorkerResult& w, std::ostream& out) {
   return true;
 }
 
-// Each scene's perturbed renders (envelope.h), grouped per scene, in order:
-// make(job, variants, renderer) gets the kEnvelopeVariants images of one
-// scene (a scene with a failed render is skipped, and counted as a failure).
+// The solutions' code variants that this machine can run (envelope.h), and
+// in `unavailable` the names of those it cannot (not built, or the CPU lacks FMA).
+std::vector<fs::path> codeVariantModules(const RefsOptions& options, std::vector<std::string>& unavailable) {
+  std::vector<fs::path> modules;
+  for (const CodeVariant& v : kCodeVariants) {
+    const fs::path module = options.modules_dir / (std::string("shadelab_solutions_") + v.name + ".so");
+    if (fs::exists(module) && codeVariantRunsHere(v)) modules.push_back(module);
+    else unavailable.push_back(v.name);
+  }
+  return modules;
+}
+
+// Each scene's envelope renders (envelope.h): kEnvelopeVariants perturbed
+// scenes by the solutions, then the scene as it is by each code variant (one
+// worker pool per module). make(job, variants, renderer) gets one scene's
+// images once all of them are in; a scene with a failed render is skipped,
+// and counted as a failure.
 using MakeEnvelope = std::function<bool(const Job&, const std::vector<Image>&, const std::string&)>;
-std::size_t renderEnvelopes(const Selection& s, const RefsOptions& options, std::ostream& out, const MakeEnvelope& make) {
+std::size_t renderEnvelopes(const Selection& s, const RefsOptions& options, const std::vector<fs::path>& code_variants,
+                            std::ostream& out, const MakeEnvelope& make) {
   std::vector<Job> jobs;
   for (std::size_t i = 0; i < s.entries.size(); ++i)
     for (int v = 0; v < kEnvelopeVariants; ++v)
       jobs.push_back({&s.entries[i], perturbedScene(s.scenes[i], v), s.gradings[i].tolerance, options.workers.module,
                       envelopeFile(s.entries[i]), s.entries[i].id() + " [envelope " + std::to_string(v) + "]", {}});
-  std::vector<Image> variants;
-  const SceneEntry* current = nullptr;
-  return renderJobs(jobs, options.workers, out, [&](const Job& job, const WorkerResult& w) {
-    if (current != job.entry) variants.clear(), current = job.entry;
-    variants.push_back(w.render.image);
-    if (variants.size() < kEnvelopeVariants) return true;
-    return make(job, variants, stamp(w.render.gl));
+  for (const fs::path& module : code_variants)
+    for (std::size_t i = 0; i < s.entries.size(); ++i)
+      jobs.push_back({&s.entries[i], s.scenes[i], s.gradings[i].tolerance, module, envelopeFile(s.entries[i]),
+                      s.entries[i].id() + " [envelope " + module.stem().string() + "]", {}});
+  const std::size_t per_scene = kEnvelopeVariants + code_variants.size();
+  std::map<const SceneEntry*, std::vector<Image>> variants;
+  std::map<const SceneEntry*, const Job*> last_job;
+  std::string renderer;
+  std::size_t failures = renderJobs(jobs, options.workers, out, [&](const Job& job, const WorkerResult& w) {
+    variants[job.entry].push_back(w.render.image);
+    last_job[job.entry] = &job;
+    renderer = stamp(w.render.gl);
+    return true;
   });
+  for (const auto& [entry, images] : variants)
+    if (images.size() == per_scene && !make(*last_job[entry], images, renderer)) ++failures;
+  return failures;
 }
 
 // "02_lighting: 812 stiff pixels in 9 scenes; flagged (over 1%): a, b" per exercise.
@@ -225,7 +249,15 @@ int updateReferences(const RefsOptions& options, std::ostream& out) {
   }
   if (options.kinds.envelopes) {
     std::map<std::string, std::vector<std::pair<std::string, double>>> stiff;
-    failures += renderEnvelopes(s, options, out, [&](const Job& job, const std::vector<Image>& variants,
+    std::vector<std::string> unavailable;
+    const auto code_variants = codeVariantModules(options, unavailable);
+    for (const auto& name : unavailable) {
+      // An envelope made without one would be narrower than the one the team ships.
+      out << "envelopes: FAIL: the solutions' code variant \"" << name << "\" cannot run here (build shadelab_solutions_"
+          << name << "; the \"fma\" variant needs a CPU with FMA)\n";
+      ++failures;
+    }
+    if (unavailable.empty()) failures += renderEnvelopes(s, options, code_variants, out, [&](const Job& job, const std::vector<Image>& variants,
                                                      const std::string& renderer) {
       const SceneEntry& e = *job.entry;
       if (!fs::exists(e.reference)) return true;  // no reference, no envelope
@@ -261,10 +293,15 @@ int checkReferences(const RefsOptions& options, std::ostream& out) {
       renderJobs(jobs, options.workers, out, [&](const Job& job, const WorkerResult& w) { return agrees(job, w, out); });
   std::size_t checked = jobs.size();
   if (options.kinds.envelopes) {
-    // Made from the same renders by the same renderer: equal to the bit.
+    // Made from the same renders by the same renderer: equal to the bit. Where a
+    // code variant cannot run here, the stored envelope must cover this machine's.
     checked += s.entries.size();
-    failures += renderEnvelopes(s, options, out, [&](const Job& job, const std::vector<Image>& variants,
-                                                     const std::string& renderer) {
+    std::vector<std::string> unavailable;
+    const auto code_variants = codeVariantModules(options, unavailable);
+    std::string without;
+    for (const auto& name : unavailable) without += (without.empty() ? "" : ", ") + name;
+    failures += renderEnvelopes(s, options, code_variants, out, [&](const Job& job, const std::vector<Image>& variants,
+                                                                    const std::string& renderer) {
       const SceneEntry& e = *job.entry;
       if (!fs::exists(e.reference)) return true;
       const auto made_by = readImageMetadata(e.reference);
@@ -274,10 +311,14 @@ int checkReferences(const RefsOptions& options, std::ostream& out) {
       }
       const Image made = envelopeFrom(readImage(e.reference), variants);
       const Image stored = loadEnvelope(e);
-      const bool same = stored.empty() ? stiffPixels(made) == 0 : stored.pixels == made.pixels;
+      const bool same = without.empty() ? (stored.empty() ? stiffPixels(made) == 0 : stored.pixels == made.pixels)
+                                        : covers(stored, made);
       out << e.id() << " [envelope]: "
-          << (same ? "ok" : "FAIL: the solutions' perturbed renders no longer give " + envelopeFile(e).string() +
-                                " (run `shadelab refs update --only envelopes`)")
+          << (!same ? "FAIL: the solutions' envelope renders no longer give " + envelopeFile(e).string() +
+                          " (run `shadelab refs update --only envelopes`)"
+              : without.empty() ? std::string("ok")
+                                : "ok (covers this machine's renders; without the code variants " + without +
+                                      ", which cannot run here)")
           << "\n";
       return same;
     });

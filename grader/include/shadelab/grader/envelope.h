@@ -22,6 +22,19 @@ inline constexpr int kEnvelopeVariants = 6;
 // update` as ill-posed: redesign it, or say why in its tolerance's "why".
 inline constexpr double kIllPosedStiffFraction = 0.01;
 
+// The solutions' legitimate code variants, each a module built from the same
+// source (solutions/CMakeLists.txt): they render every scene once more, as it
+// is. "fma": contracted into fused multiply-adds; "x87": float arithmetic in
+// x87 extended precision, rounded to float only where stored (a stand-in for
+// code that computes in a wider type).
+struct CodeVariant {
+  const char* name;
+  bool needs_fma;
+};
+inline constexpr CodeVariant kCodeVariants[] = {{"fma", true}, {"x87", false}};
+// Whether this CPU can run the variant.
+bool codeVariantRunsHere(const CodeVariant& variant);
+
 // A copy of `scene` whose mesh normals and texture coordinates and whose light
 // positions and spot directions are each moved by 1 to 4 ulps, up or down;
 // deterministic for (scene, variant). Geometry and camera stay put: student
@@ -34,6 +47,10 @@ std::filesystem::path envelopeFile(const SceneEntry& entry);
 // Per pixel, the largest channel difference between `reference` and any of
 // `variants`, as a grey image (k/255 = k steps). Variants of another size are ignored.
 Image envelopeFrom(const Image& reference, const std::vector<Image>& variants);
+
+// Whether `outer` allows at least the slack of `inner` at every pixel (an
+// empty image is no slack anywhere).
+bool covers(const Image& outer, const Image& inner);
 
 // Pixels whose slack is above `steps` (0: any slack). A pixel is stiff, its
 // envelope wide, where the slack exceeds the scene's channel threshold.
