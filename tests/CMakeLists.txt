@@ -126,7 +126,20 @@ if(TARGET shadelab_solutions)
   shadelab_add_implementation(variant_lighting "${_test_modules}/variant_lighting.cpp"
     "${PROJECT_SOURCE_DIR}/solutions/01_color/color.cpp"
     "${PROJECT_SOURCE_DIR}/solutions/03_texture/texture.cpp")
-  add_dependencies(cli_tests shade_only specular_overflow variant_lighting)
+  # More of them, each varying one exercise beside the other two solutions.
+  foreach(_variant double fma vectors)  # exercise 02
+    shadelab_add_implementation(variant_${_variant} "${_test_modules}/variant_${_variant}.cpp"
+      "${PROJECT_SOURCE_DIR}/solutions/01_color/color.cpp"
+      "${PROJECT_SOURCE_DIR}/solutions/03_texture/texture.cpp")
+  endforeach()
+  shadelab_add_implementation(variant_color "${_test_modules}/variant_color.cpp"
+    "${PROJECT_SOURCE_DIR}/solutions/02_lighting/lighting.cpp"
+    "${PROJECT_SOURCE_DIR}/solutions/03_texture/texture.cpp")
+  shadelab_add_implementation(variant_texture "${_test_modules}/variant_texture.cpp"
+    "${PROJECT_SOURCE_DIR}/solutions/01_color/color.cpp"
+    "${PROJECT_SOURCE_DIR}/solutions/02_lighting/lighting.cpp")
+  add_dependencies(cli_tests shade_only specular_overflow variant_lighting
+    variant_double variant_fma variant_vectors variant_color variant_texture)
 endif()
 add_dependencies(cli_tests shadelab hostile_color hostile_units)
 # Exercise-01 functions that forge the unit-test proxy's replies from inside the server.

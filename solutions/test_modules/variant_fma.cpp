@@ -1,0 +1,185 @@
+// A correct exercise 02 written with fused multiply-adds (a legitimate variant,
+// tests/e2e/variants_test.cpp): dot and cross products, the reflection, the
+// attenuation polynomial (Horner) and the lighting sums are std::fma chains,
+// one rounding per multiply-add instead of two; the normal matrix is the
+// cofactor matrix (columns b x c, c x a, a x b) over the determinant, which is
+// the inverse transpose. A compiler may contract a*b + c into an fma on its
+// own (-ffp-contract), so this is code graded as the solutions are: it must
+// score full marks on every scene.
+#include "shadelab/api/ex02_lighting.h"
+
+#include <GL/gl.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace shadelab::ex02 {
+
+// Each file stands alone (it compiles when submitted as is): its helpers live
+// here, not in a shared header.
+namespace {
+
+GLenum beginMode(PrimitiveKind kind) {
+  switch (kind) {
+    case PrimitiveKind::Triangles: return GL_TRIANGLES;
+    case PrimitiveKind::Quads: return GL_QUADS;
+    case PrimitiveKind::Polygon: return GL_POLYGON;
+  }
+  return GL_TRIANGLES;
+}
+
+float dot3(const Vec3& a, const Vec3& b) { return std::fma(a.x, b.x, std::fma(a.y, b.y, a.z * b.z)); }
+
+// a*b - c*d with the first product unrounded.
+float productDifference(float a, float b, float c, float d) { return std::fma(a, b, -(c * d)); }
+
+Vec3 cross3(const Vec3& a, const Vec3& b) {
+  return {productDifference(a.y, b.z, a.z, b.y), productDifference(a.z, b.x, a.x, b.z),
+          productDifference(a.x, b.y, a.y, b.x)};
+}
+
+// a * b + c per component.
+Vec3 fma3(const Vec3& a, const Vec3& b, const Vec3& c) {
+  return {std::fma(a.x, b.x, c.x), std::fma(a.y, b.y, c.y), std::fma(a.z, b.z, c.z)};
+}
+Vec3 fma3(float a, const Vec3& b, const Vec3& c) { return fma3(Vec3(a), b, c); }
+
+// Unit vector along v; the zero vector stays zero.
+Vec3 unitOrZero(const Vec3& v) {
+  const float length2 = dot3(v, v);
+  return length2 > 0.0f ? v / std::sqrt(length2) : Vec3(0.0f);
+}
+
+// x^s for x >= 0; shininess 0 means 1 (pow(0, 0) = 1).
+float raise(float x, float s) { return s == 0.0f ? 1.0f : std::pow(x, s); }
+
+}  // namespace
+
+Vec3 reflect(const Vec3& l, const Vec3& n) { return fma3(2.0f * dot3(n, l), n, -l); }
+
+float lambert(const Vec3& n, const Vec3& l) { return std::max(dot3(n, l), 0.0f); }
+
+float phongSpecular(const Vec3& n, const Vec3& l, const Vec3& v, float shininess) {
+  if (!(dot3(n, l) > 0.0f)) return 0.0f;
+  return raise(std::max(dot3(reflect(l, n), v), 0.0f), shininess);
+}
+
+float blinnSpecular(const Vec3& n, const Vec3& l, const Vec3& v, float shininess) {
+  if (!(dot3(n, l) > 0.0f)) return 0.0f;
+  return raise(std::max(dot3(n, unitOrZero(l + v)), 0.0f), shininess);
+}
+
+float distanceAttenuation(float d, float k0, float k1, float k2) {
+  return 1.0f / std::fma(std::fma(k2, d, k1), d, k0);
+}
+
+float spotlightFactor(const Vec3& light_to_point, const Vec3& spot_direction, float exponent, float cutoff_degrees) {
+  if (cutoff_degrees == 180.0f) return 1.0f;
+  const float c = dot3(light_to_point, unitOrZero(spot_direction));
+  if (!(c >= std::cos(cutoff_degrees * (3.14159265358979323846f / 180.0f)))) return 0.0f;
+  return raise(std::max(c, 0.0f), exponent);
+}
+
+Color4 shade(const SurfacePoint& point, const Material& m, const std::vector<Light>& lights,
+             const LightModel& model, SpecularModel specular) {
+  Vec3 n = unitOrZero(point.normal);
+  if (model.two_side && !point.front_facing) n = -n;
+  const Vec3 v = model.local_viewer ? unitOrZero(-point.position) : Vec3(0, 0, 1);
+  Vec3 c = fma3(Vec3(m.ambient), Vec3(model.ambient), Vec3(m.emission));
+  for (const Light& light : lights) {
+    Vec3 l;
+    float factor = 1.0f;  // attenuation x spot
+    if (light.position.w == 0.0f) {
+      l = unitOrZero(Vec3(light.position));
+    } else {
+      const Vec3 to_light = Vec3(light.position) / light.position.w - point.position;
+      l = unitOrZero(to_light);
+      factor = distanceAttenuation(std::sqrt(dot3(to_light, to_light)), light.constant_attenuation,
+                                   light.linear_attenuation, light.quadratic_attenuation) *
+               spotlightFactor(-l, light.spot_direction, light.spot_exponent, light.spot_cutoff);
+    }
+    const float diffuse = lambert(n, l);
+    const float spec = specular == SpecularModel::Blinn ? blinnSpecular(n, l, v, m.shininess)
+                                                        : phongSpecular(n, l, v, m.shininess);
+    const Vec3 ambient_term = Vec3(m.ambient) * Vec3(light.ambient);
+    const Vec3 with_diffuse = fma3(diffuse, Vec3(m.diffuse) * Vec3(light.diffuse), ambient_term);
+    const Vec3 terms = fma3(spec, Vec3(m.specular) * Vec3(light.specular), with_diffuse);
+    c = fma3(factor, terms, c);
+  }
+  c = glm::clamp(c, Vec3(0.0f), Vec3(1.0f));
+  return {c, std::clamp(m.diffuse.a, 0.0f, 1.0f)};
+}
+
+Vec3 faceNormal(const Vec3& p0, const Vec3& p1, const Vec3& p2) { return unitOrZero(cross3(p1 - p0, p2 - p0)); }
+
+std::vector<Vec3> smoothNormals(const Mesh& mesh) {
+  std::vector<Vec3> sums(mesh.positions.size(), Vec3(0.0f));
+  for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    const auto i0 = mesh.indices[t], i1 = mesh.indices[t + 1], i2 = mesh.indices[t + 2];
+    const Vec3& p0 = mesh.positions[i0];
+    const Vec3 area_weighted = cross3(mesh.positions[i1] - p0, mesh.positions[i2] - p0);
+    sums[i0] += area_weighted;
+    sums[i1] += area_weighted;
+    sums[i2] += area_weighted;
+  }
+  for (Vec3& sum : sums) sum = unitOrZero(sum);
+  return sums;
+}
+
+// With columns a, b, c: inverse(M) has rows (b x c, c x a, a x b) / det, so its
+// transpose has them as columns.
+Mat3 normalMatrix(const Mat4& modelview) {
+  const Vec3 a(modelview[0]), b(modelview[1]), c(modelview[2]);
+  const Vec3 bc = cross3(b, c), ca = cross3(c, a), ab = cross3(a, b);
+  const float det = dot3(a, bc);
+  return Mat3(bc / det, ca / det, ab / det);
+}
+
+// ---- GL track: GL computes in float whatever C++ does; the calls are the contract's.
+
+void enableLighting(int light_count) {
+  glEnable(GL_LIGHTING);
+  for (int i = 0; i < light_count; ++i) glEnable(GL_LIGHT0 + i);
+  glEnable(GL_NORMALIZE);
+}
+
+void setLightModel(const LightModel& model) {
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, &model.ambient[0]);
+  glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, model.local_viewer ? GL_TRUE : GL_FALSE);
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, model.two_side ? GL_TRUE : GL_FALSE);
+}
+
+void setLight(int index, const Light& light) {
+  const GLenum id = GL_LIGHT0 + index;
+  glLightfv(id, GL_POSITION, &light.position[0]);
+  glLightfv(id, GL_AMBIENT, &light.ambient[0]);
+  glLightfv(id, GL_DIFFUSE, &light.diffuse[0]);
+  glLightfv(id, GL_SPECULAR, &light.specular[0]);
+  glLightfv(id, GL_SPOT_DIRECTION, &light.spot_direction[0]);
+  glLightf(id, GL_SPOT_EXPONENT, light.spot_exponent);
+  glLightf(id, GL_SPOT_CUTOFF, light.spot_cutoff);
+  glLightf(id, GL_CONSTANT_ATTENUATION, light.constant_attenuation);
+  glLightf(id, GL_LINEAR_ATTENUATION, light.linear_attenuation);
+  glLightf(id, GL_QUADRATIC_ATTENUATION, light.quadratic_attenuation);
+}
+
+void setMaterial(const Material& m) {
+  glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, &m.ambient[0]);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, &m.diffuse[0]);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, &m.specular[0]);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, &m.emission[0]);
+  glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, m.shininess);
+}
+
+void drawLitMesh(const Mesh& mesh) {
+  glBegin(beginMode(mesh.primitive));
+  for (std::uint32_t i : mesh.indices) {
+    const Vec3& n = mesh.normals[i];
+    glNormal3f(n.x, n.y, n.z);
+    const Vec3& p = mesh.positions[i];
+    glVertex3f(p.x, p.y, p.z);
+  }
+  glEnd();
+}
+
+}  // namespace shadelab::ex02
