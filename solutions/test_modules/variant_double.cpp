@@ -4,13 +4,15 @@
 // only when it returns. The contracts are exact formulas; double is closer to
 // them than float, so it must score full marks on every scene. The spot cone's
 // cosine is sin(90 - cutoff) in degrees, exact at cutoffs 0 and 90, where
-// cos(radians(90)) in double is 6e-17, not the contract's 0.
+// cos(radians(90)) in double is 6e-17, not the contract's 0. The GL track sets
+// its parameters from tables and passes vectors with glNormal3fv/glVertex3fv.
 #include "shadelab/api/ex02_lighting.h"
 
 #include <GL/gl.h>
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace shadelab::ex02 {
 
@@ -140,49 +142,49 @@ std::vector<Vec3> smoothNormals(const Mesh& mesh) {
 
 Mat3 normalMatrix(const Mat4& modelview) { return Mat3(glm::transpose(glm::inverse(glm::dmat3(Mat3(modelview))))); }
 
-// ---- GL track: GL computes in float whatever C++ does; the calls are the contract's.
+// ---- GL track: GL lights in float whatever C++ does. Here the parameters go
+// through tables and the vectors through the glXxx3fv forms.
 
 void enableLighting(int light_count) {
-  glEnable(GL_LIGHTING);
+  for (GLenum capability : {GLenum(GL_LIGHTING), GLenum(GL_NORMALIZE)}) glEnable(capability);
   for (int i = 0; i < light_count; ++i) glEnable(GL_LIGHT0 + i);
-  glEnable(GL_NORMALIZE);
 }
 
 void setLightModel(const LightModel& model) {
   glLightModelfv(GL_LIGHT_MODEL_AMBIENT, &model.ambient[0]);
-  glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, model.local_viewer ? GL_TRUE : GL_FALSE);
-  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, model.two_side ? GL_TRUE : GL_FALSE);
+  glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, model.local_viewer);
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, model.two_side);
 }
 
 void setLight(int index, const Light& light) {
   const GLenum id = GL_LIGHT0 + index;
-  glLightfv(id, GL_POSITION, &light.position[0]);
-  glLightfv(id, GL_AMBIENT, &light.ambient[0]);
-  glLightfv(id, GL_DIFFUSE, &light.diffuse[0]);
-  glLightfv(id, GL_SPECULAR, &light.specular[0]);
-  glLightfv(id, GL_SPOT_DIRECTION, &light.spot_direction[0]);
-  glLightf(id, GL_SPOT_EXPONENT, light.spot_exponent);
-  glLightf(id, GL_SPOT_CUTOFF, light.spot_cutoff);
-  glLightf(id, GL_CONSTANT_ATTENUATION, light.constant_attenuation);
-  glLightf(id, GL_LINEAR_ATTENUATION, light.linear_attenuation);
-  glLightf(id, GL_QUADRATIC_ATTENUATION, light.quadratic_attenuation);
+  const std::pair<GLenum, const float*> vectors[] = {
+      {GL_POSITION, &light.position[0]}, {GL_AMBIENT, &light.ambient[0]},
+      {GL_DIFFUSE, &light.diffuse[0]},   {GL_SPECULAR, &light.specular[0]},
+      {GL_SPOT_DIRECTION, &light.spot_direction[0]}};
+  for (const auto& [name, values] : vectors) glLightfv(id, name, values);
+  const std::pair<GLenum, float> scalars[] = {{GL_SPOT_EXPONENT, light.spot_exponent},
+                                              {GL_SPOT_CUTOFF, light.spot_cutoff},
+                                              {GL_CONSTANT_ATTENUATION, light.constant_attenuation},
+                                              {GL_LINEAR_ATTENUATION, light.linear_attenuation},
+                                              {GL_QUADRATIC_ATTENUATION, light.quadratic_attenuation}};
+  for (const auto& [name, value] : scalars) glLightf(id, name, value);
 }
 
 void setMaterial(const Material& m) {
-  glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, &m.ambient[0]);
-  glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, &m.diffuse[0]);
-  glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, &m.specular[0]);
-  glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, &m.emission[0]);
+  const std::pair<GLenum, const float*> colors[] = {{GL_AMBIENT, &m.ambient[0]},
+                                                    {GL_DIFFUSE, &m.diffuse[0]},
+                                                    {GL_SPECULAR, &m.specular[0]},
+                                                    {GL_EMISSION, &m.emission[0]}};
+  for (const auto& [name, values] : colors) glMaterialfv(GL_FRONT_AND_BACK, name, values);
   glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, m.shininess);
 }
 
 void drawLitMesh(const Mesh& mesh) {
   glBegin(beginMode(mesh.primitive));
   for (std::uint32_t i : mesh.indices) {
-    const Vec3& n = mesh.normals[i];
-    glNormal3f(n.x, n.y, n.z);
-    const Vec3& p = mesh.positions[i];
-    glVertex3f(p.x, p.y, p.z);
+    glNormal3fv(&mesh.normals[i][0]);
+    glVertex3fv(&mesh.positions[i][0]);
   }
   glEnd();
 }

@@ -3,10 +3,13 @@
 // attenuation polynomial (Horner) and the lighting sums are std::fma chains,
 // one rounding per multiply-add instead of two; the normal matrix is the
 // cofactor matrix (columns b x c, c x a, a x b) over the determinant, which is
-// the inverse transpose. A compiler may contract a*b + c into an fma on its
-// own (-ffp-contract), so this is code graded as the solutions are: it must
-// score full marks on every scene.
+// the inverse transpose; the GL track sets the same state in another order.
+// A compiler may contract a*b + c into an fma on its own (-ffp-contract), so
+// this is code a student can hand in without knowing: it must score full marks
+// on every scene.
 #include "shadelab/api/ex02_lighting.h"
+
+#include <glm/gtc/type_ptr.hpp>
 
 #include <GL/gl.h>
 
@@ -135,49 +138,50 @@ Mat3 normalMatrix(const Mat4& modelview) {
   return Mat3(bc / det, ca / det, ab / det);
 }
 
-// ---- GL track: GL computes in float whatever C++ does; the calls are the contract's.
+// ---- GL track: GL lights in float whatever C++ does. Here the state is set in
+// another order (each parameter is independent of the others; the position and
+// the spot axis both take the modelview current at the call, the same for all).
 
 void enableLighting(int light_count) {
-  glEnable(GL_LIGHTING);
-  for (int i = 0; i < light_count; ++i) glEnable(GL_LIGHT0 + i);
   glEnable(GL_NORMALIZE);
+  for (int i = light_count - 1; i >= 0; --i) glEnable(GL_LIGHT0 + i);
+  glEnable(GL_LIGHTING);
 }
 
 void setLightModel(const LightModel& model) {
-  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, &model.ambient[0]);
-  glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, model.local_viewer ? GL_TRUE : GL_FALSE);
-  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, model.two_side ? GL_TRUE : GL_FALSE);
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, model.two_side ? 1 : 0);
+  glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, model.local_viewer ? 1 : 0);
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, glm::value_ptr(model.ambient));
 }
 
 void setLight(int index, const Light& light) {
   const GLenum id = GL_LIGHT0 + index;
-  glLightfv(id, GL_POSITION, &light.position[0]);
-  glLightfv(id, GL_AMBIENT, &light.ambient[0]);
-  glLightfv(id, GL_DIFFUSE, &light.diffuse[0]);
-  glLightfv(id, GL_SPECULAR, &light.specular[0]);
-  glLightfv(id, GL_SPOT_DIRECTION, &light.spot_direction[0]);
-  glLightf(id, GL_SPOT_EXPONENT, light.spot_exponent);
-  glLightf(id, GL_SPOT_CUTOFF, light.spot_cutoff);
-  glLightf(id, GL_CONSTANT_ATTENUATION, light.constant_attenuation);
-  glLightf(id, GL_LINEAR_ATTENUATION, light.linear_attenuation);
   glLightf(id, GL_QUADRATIC_ATTENUATION, light.quadratic_attenuation);
+  glLightf(id, GL_LINEAR_ATTENUATION, light.linear_attenuation);
+  glLightf(id, GL_CONSTANT_ATTENUATION, light.constant_attenuation);
+  glLightf(id, GL_SPOT_CUTOFF, light.spot_cutoff);
+  glLightf(id, GL_SPOT_EXPONENT, light.spot_exponent);
+  glLightfv(id, GL_SPOT_DIRECTION, glm::value_ptr(light.spot_direction));
+  glLightfv(id, GL_SPECULAR, glm::value_ptr(light.specular));
+  glLightfv(id, GL_DIFFUSE, glm::value_ptr(light.diffuse));
+  glLightfv(id, GL_AMBIENT, glm::value_ptr(light.ambient));
+  glLightfv(id, GL_POSITION, glm::value_ptr(light.position));
 }
 
 void setMaterial(const Material& m) {
-  glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, &m.ambient[0]);
-  glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, &m.diffuse[0]);
-  glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, &m.specular[0]);
-  glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, &m.emission[0]);
   glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, m.shininess);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, glm::value_ptr(m.emission));
+  glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, glm::value_ptr(m.specular));
+  glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, glm::value_ptr(m.diffuse));
+  glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, glm::value_ptr(m.ambient));
 }
 
 void drawLitMesh(const Mesh& mesh) {
   glBegin(beginMode(mesh.primitive));
-  for (std::uint32_t i : mesh.indices) {
-    const Vec3& n = mesh.normals[i];
-    glNormal3f(n.x, n.y, n.z);
-    const Vec3& p = mesh.positions[i];
-    glVertex3f(p.x, p.y, p.z);
+  for (std::size_t k = 0; k < mesh.indices.size(); ++k) {
+    const auto i = mesh.indices[k];
+    glNormal3f(mesh.normals[i].x, mesh.normals[i].y, mesh.normals[i].z);
+    glVertex3f(mesh.positions[i].x, mesh.positions[i].y, mesh.positions[i].z);
   }
   glEnd();
 }

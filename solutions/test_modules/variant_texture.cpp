@@ -20,9 +20,12 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include <glm/gtc/type_ptr.hpp>
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <utility>
 
 namespace shadelab::ex03 {
 
@@ -272,12 +275,14 @@ unsigned createTexture(const std::vector<Texture8>& levels, const SamplerState& 
   for (const Texture8& image : levels)
     glTexImage2D(GL_TEXTURE_2D, level++, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
                  image.rgba.data());
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, level - 1);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, s.mag == Filter::Linear ? GL_LINEAR : GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, glMinFilter(s.min, s.mip));
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, glWrap(s.wrap_s));
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, glWrap(s.wrap_t));
-  glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, &s.border[0]);
+  const std::pair<GLenum, GLint> parameters[] = {
+      {GL_TEXTURE_MAX_LEVEL, level - 1},  // the chain uploaded is complete
+      {GL_TEXTURE_MAG_FILTER, s.mag == Filter::Linear ? GL_LINEAR : GL_NEAREST},
+      {GL_TEXTURE_MIN_FILTER, glMinFilter(s.min, s.mip)},
+      {GL_TEXTURE_WRAP_S, glWrap(s.wrap_s)},
+      {GL_TEXTURE_WRAP_T, glWrap(s.wrap_t)}};
+  for (const auto& [parameter, value] : parameters) glTexParameteri(GL_TEXTURE_2D, parameter, value);
+  glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, glm::value_ptr(s.border));
   return name;
 }
 

@@ -10,7 +10,8 @@
 //     (m_a (A + sum f L_a) + m_d sum ... + m_s sum ...) and adds the emission last;
 //   - face normals are crossed at another corner ((p2 - p1) x (p0 - p1)), each
 //     corner's smooth normal from its own corner, the normal matrix is
-//     inverse(transpose(M)).
+//     inverse(transpose(M));
+//   - the GL track passes every light and material parameter by pointer.
 // Each is an identity of real arithmetic; only float rounding differs, so it must
 // score full marks on every scene.
 #include "shadelab/api/ex02_lighting.h"
@@ -19,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace shadelab::ex02 {
 
@@ -136,40 +138,42 @@ std::vector<Vec3> smoothNormals(const Mesh& mesh) {
 
 Mat3 normalMatrix(const Mat4& modelview) { return glm::inverse(glm::transpose(Mat3(modelview))); }
 
-// ---- GL track: GL computes in float whatever C++ does; the calls are the contract's.
+// ---- GL track: GL lights in float whatever C++ does. Here every parameter,
+// scalars too, goes through the pointer forms glLightfv/glMaterialfv, which GL
+// accepts for every one of them.
 
 void enableLighting(int light_count) {
   glEnable(GL_LIGHTING);
-  for (int i = 0; i < light_count; ++i) glEnable(GL_LIGHT0 + i);
   glEnable(GL_NORMALIZE);
+  for (GLenum light = GL_LIGHT0; light < GLenum(GL_LIGHT0 + light_count); ++light) glEnable(light);
 }
 
 void setLightModel(const LightModel& model) {
-  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, &model.ambient[0]);
-  glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, model.local_viewer ? GL_TRUE : GL_FALSE);
-  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, model.two_side ? GL_TRUE : GL_FALSE);
+  const GLint flags[] = {model.local_viewer ? GL_TRUE : GL_FALSE, model.two_side ? GL_TRUE : GL_FALSE};
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, &model.ambient.r);
+  glLightModeliv(GL_LIGHT_MODEL_LOCAL_VIEWER, &flags[0]);
+  glLightModeliv(GL_LIGHT_MODEL_TWO_SIDE, &flags[1]);
 }
 
 void setLight(int index, const Light& light) {
   const GLenum id = GL_LIGHT0 + index;
-  glLightfv(id, GL_POSITION, &light.position[0]);
-  glLightfv(id, GL_AMBIENT, &light.ambient[0]);
-  glLightfv(id, GL_DIFFUSE, &light.diffuse[0]);
-  glLightfv(id, GL_SPECULAR, &light.specular[0]);
-  glLightfv(id, GL_SPOT_DIRECTION, &light.spot_direction[0]);
-  glLightf(id, GL_SPOT_EXPONENT, light.spot_exponent);
-  glLightf(id, GL_SPOT_CUTOFF, light.spot_cutoff);
-  glLightf(id, GL_CONSTANT_ATTENUATION, light.constant_attenuation);
-  glLightf(id, GL_LINEAR_ATTENUATION, light.linear_attenuation);
-  glLightf(id, GL_QUADRATIC_ATTENUATION, light.quadratic_attenuation);
+  glLightfv(id, GL_POSITION, &light.position.x);
+  glLightfv(id, GL_AMBIENT, &light.ambient.r);
+  glLightfv(id, GL_DIFFUSE, &light.diffuse.r);
+  glLightfv(id, GL_SPECULAR, &light.specular.r);
+  glLightfv(id, GL_SPOT_DIRECTION, &light.spot_direction.x);
+  glLightfv(id, GL_SPOT_EXPONENT, &light.spot_exponent);
+  glLightfv(id, GL_SPOT_CUTOFF, &light.spot_cutoff);
+  glLightfv(id, GL_CONSTANT_ATTENUATION, &light.constant_attenuation);
+  glLightfv(id, GL_LINEAR_ATTENUATION, &light.linear_attenuation);
+  glLightfv(id, GL_QUADRATIC_ATTENUATION, &light.quadratic_attenuation);
 }
 
 void setMaterial(const Material& m) {
-  glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, &m.ambient[0]);
-  glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, &m.diffuse[0]);
-  glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, &m.specular[0]);
-  glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, &m.emission[0]);
-  glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, m.shininess);
+  for (const auto& [name, values] : {std::pair{GL_AMBIENT, &m.ambient.r}, std::pair{GL_DIFFUSE, &m.diffuse.r},
+                                     std::pair{GL_SPECULAR, &m.specular.r}, std::pair{GL_EMISSION, &m.emission.r},
+                                     std::pair{GL_SHININESS, &m.shininess}})
+    glMaterialfv(GL_FRONT_AND_BACK, name, values);
 }
 
 void drawLitMesh(const Mesh& mesh) {
@@ -177,8 +181,7 @@ void drawLitMesh(const Mesh& mesh) {
   for (std::uint32_t i : mesh.indices) {
     const Vec3& n = mesh.normals[i];
     glNormal3f(n.x, n.y, n.z);
-    const Vec3& p = mesh.positions[i];
-    glVertex3f(p.x, p.y, p.z);
+    glVertex3fv(&mesh.positions[i].x);
   }
   glEnd();
 }
