@@ -299,3 +299,28 @@ TEST(Cli, ModuleInAPrivateFolderIsGraded) {
   }
   fs::remove_all(private_dir);
 }
+
+// Ill-posed scenes are found, not shipped (docs/grading.md, "Envelopes"): a
+// light exactly in the plane it lights, with a specular material, switches the
+// whole highlight on or off on a rounding, and `refs update` flags it.
+TEST(Cli, RefsUpdateFlagsAnIllPosedScene) {
+  if (!haveSolutions()) GTEST_SKIP() << "no solutions/ (student kit)";
+  const fs::path root = tempDir("ill-posed");
+  fs::create_directories(root / "exercises/02_lighting/scenes");
+  const auto write = [&](const std::string& name, const std::string& light_z) {
+    std::ofstream(root / "exercises/02_lighting/scenes" / (name + ".json"))
+        << R"({"pipeline": "phong", "size": [64, 64],
+  "camera": {"projection": "perspective", "fovy": 40, "eye": [0, -2, 2.5], "target": [0, 0, 0]},
+  "objects": [{"mesh": {"kind": "plane", "nx": 8, "ny": 8},
+               "material": {"diffuse": [0.5, 0.5, 0.5], "specular": [1, 1, 1], "shininess": 0}}],
+  "lights": [{"kind": "point", "position": [0.3, 0.2, )" << light_z << R"(, 1]}],
+  "grading": {"tests": ["EX2.7 shade"]}})";
+  };
+  write("light_in_plane_phong", "0");        // n.l = 0: the gate n.l > 0 flips on any rounding
+  write("light_above_plane_phong", "0.5");  // well-posed: no pixel near the gate
+  const CommandResult run = runShadelab("refs update --root " + root.string() + " --only references --only envelopes");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("flagged (over 1% stiff): light_in_plane_phong\n"), std::string::npos) << run.output;
+  EXPECT_TRUE(fs::exists(root / "exercises/02_lighting/refs/envelopes/light_in_plane_phong.png")) << run.output;
+  fs::remove_all(root);
+}

@@ -23,7 +23,8 @@ TEST(Needs, OnlyShadeWrittenGradesEverySceneThatTestsShade) {
                                         " --held-out --timeout 10 --json " + (dir / "shade_only.json").string());
   ASSERT_NE(run.exit_code, 2) << run.output;
   int about_shade = 0, needing_more = 0;
-  for (const auto& scene : readJson(dir / "shade_only.json")["scenes"]) {
+  const nlohmann::json results = readJson(dir / "shade_only.json");
+  for (const auto& scene : results["scenes"]) {
     const std::string id = scene["id"], message = scene["message"];
     if (has(scene["tests"], "EX2.7 shade")) {
       ++about_shade;

@@ -3,7 +3,8 @@
 // rasterization and interpolation of the same scene drawn with glColor/glVertex
 // (the gl pipeline) within 1/255 per channel. This keeps the framework's G-buffer
 // (coverage, quad split, perspective-correct weights) and the solutions honest
-// against an implementation nobody here wrote.
+// against an implementation nobody here wrote. On stiff scenes the scene's stored
+// envelope (docs/grading.md, "Envelopes") is allowed on top.
 #include "oracle_support.h"
 #include "shadelab/render.h"
 
@@ -30,7 +31,7 @@ TEST_P(Ex01Oracle, PerPixelMatchesMesaWithinOneLevel) {
 
   const RenderResult mine = renderScene(phong, oracle::solutions());
   const RenderResult mesa = renderScene(gl, oracle::solutions());
-  const auto d = oracle::difference(mine.image, mesa.image, phong.background);
+  const auto d = oracle::difference(mine.image, mesa.image, phong.background, oracle::envelopeOf(GetParam()));
   EXPECT_LE(d.max, 1) << phong.id() << ": per-pixel and Mesa differ by " << d.max << "/255 at (" << d.x << ", " << d.y
                       << ") channel " << d.channel;
   EXPECT_GT(d.covered, 100u) << phong.id() << ": the scene must actually draw something";

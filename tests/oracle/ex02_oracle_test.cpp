@@ -2,6 +2,8 @@
 // solutions' per-vertex shade() (gouraud pipeline) must match Mesa's own
 // fixed-function lighting of the same scene (the gl pipeline, through the
 // solutions' glLight/glMaterial calls) within 1/255 per channel.
+// On stiff scenes (docs/grading.md, "Envelopes") the scene's stored envelope
+// is allowed on top: there the reference itself moves under a few ulps.
 //
 // Excluded, each for a stated reason (docs/gl-numerics.md §2.3, §5, §6):
 //  - specular_model "phong": GL has no r.v term, so there is no Mesa twin;
@@ -43,7 +45,7 @@ TEST_P(Ex02Oracle, PerVertexShadeMatchesMesaWithinOneLevel) {
 
   const RenderResult mine = renderScene(gouraud, oracle::solutions());
   const RenderResult mesa = renderScene(gl, oracle::solutions());
-  const auto d = oracle::difference(mine.image, mesa.image, gouraud.background);
+  const auto d = oracle::difference(mine.image, mesa.image, gouraud.background, oracle::envelopeOf(GetParam()));
   EXPECT_LE(d.max, 1) << gouraud.id() << ": shade() per vertex and Mesa differ by " << d.max << "/255 at (" << d.x
                       << ", " << d.y << ") channel " << d.channel;
   EXPECT_GT(d.covered, 100u) << gouraud.id() << ": the scene must actually draw something";
@@ -61,7 +63,8 @@ TEST(Ex02OracleSummary, CountsScenesAndTheLargestDifference) {
     Scene gl = gouraud;
     gl.pipeline = Pipeline::Gl;
     worst = std::max(worst, oracle::difference(renderScene(gouraud, oracle::solutions()).image,
-                                               renderScene(gl, oracle::solutions()).image, gouraud.background)
+                                               renderScene(gl, oracle::solutions()).image, gouraud.background,
+                                               oracle::envelopeOf(file))
                                 .max);
   }
   std::printf("exercise-02 oracle: %zu scenes, largest difference %d/255\n", scenes.size(), worst);

@@ -2,6 +2,8 @@
 // cube-map background), the solutions' per-pixel sampler (phong pipeline) must
 // match Mesa's own texturing of the same scene through the solutions' GL track
 // (gl pipeline) within 1/255 per channel.
+// On stiff scenes (docs/grading.md, "Envelopes") the scene's stored envelope
+// is allowed on top: there the reference itself moves under a few ulps.
 //
 // llvmpipe samples RGBA8 textures with REPEAT/CLAMP_TO_EDGE on an 8-bit
 // fixed-point path that is off by up to 1.3/255 from the exact formula
@@ -57,7 +59,7 @@ TEST_P(Ex03Oracle, PerPixelSamplerMatchesMesaWithinOneLevel) {
 
   const RenderResult mine = renderScene(phong, oracle::solutions());
   const RenderResult mesa = renderScene(gl, oracle::solutions());
-  const auto d = oracle::difference(mine.image, mesa.image, phong.background);
+  const auto d = oracle::difference(mine.image, mesa.image, phong.background, oracle::envelopeOf(GetParam()));
   EXPECT_LE(d.max, 1) << phong.id() << ": the per-pixel sampler and Mesa differ by " << d.max << "/255 at (" << d.x
                       << ", " << d.y << ") channel " << d.channel;
   EXPECT_GT(d.covered, 100u) << phong.id() << ": the scene must actually draw something";

@@ -31,7 +31,7 @@ inline std::vector<fs::path> scenesOf(const std::string& exercise,
     const fs::path dir = fs::path(SHADELAB_SOURCE_ROOT) / tree / exercise / "scenes";
     if (!fs::is_directory(dir)) continue;
     for (const auto& f : fs::directory_iterator(dir))
-      if (keep(shadelab::loadScene(f.path()))) files.push_back(f.path());
+      if (f.path().extension() == ".json" && keep(shadelab::loadScene(f.path()))) files.push_back(f.path());
   }
   std::sort(files.begin(), files.end());
   return files;
@@ -48,10 +48,23 @@ struct Difference {
   std::size_t covered = 0;  // pixels that differ from the background in `b`
 };
 
-inline Difference difference(const shadelab::Image& a, const shadelab::Image& b, const shadelab::Color4& background) {
+// The scene's stored acceptance envelope (docs/grading.md, "Envelopes"), or an
+// empty image: per pixel, how far its own reference moves when the inputs
+// move by a few ulps. Where a scene is stiff, Mesa, which rounds otherwise,
+// may land anywhere in it.
+inline shadelab::Image envelopeOf(const fs::path& scene_file) {
+  const fs::path file = scene_file.parent_path().parent_path() / "refs" / "envelopes" / scene_file.filename().replace_extension(".png");
+  return fs::exists(file) ? shadelab::readImage(file) : shadelab::Image();
+}
+
+// The largest channel difference beyond the envelope's slack (none: exact).
+inline Difference difference(const shadelab::Image& a, const shadelab::Image& b, const shadelab::Color4& background,
+                             const shadelab::Image& envelope = shadelab::Image()) {
   Difference d;
+  const bool has_envelope = envelope.width == a.width && envelope.height == a.height && !envelope.empty();
   for (std::size_t i = 0; i < a.pixels.size() && i < b.pixels.size(); ++i) {
-    const int e = std::abs(shadelab::toUnorm8(a.pixels[i]) - shadelab::toUnorm8(b.pixels[i]));
+    const int slack = has_envelope ? shadelab::toUnorm8(envelope.pixels[i - i % 4]) : 0;
+    const int e = std::max(0, std::abs(shadelab::toUnorm8(a.pixels[i]) - shadelab::toUnorm8(b.pixels[i])) - slack);
     if (e > d.max) {
       d.max = e;
       d.x = static_cast<int>((i / 4) % a.width);

@@ -96,6 +96,24 @@ long stiffPixels(const Image& envelope, int steps) {
   return n;
 }
 
+Image stiffOverlay(const Image& reference, const Image& envelope, int threshold) {
+  Image out(reference.width, reference.height, {0, 0, 0, 1});
+  const bool sized = envelope.width == reference.width && envelope.height == reference.height;
+  for (int y = 0; y < reference.height; ++y)
+    for (int x = 0; x < reference.width; ++x) {
+      const float* r = reference.at(x, y);
+      float* o = out.at(x, y);
+      const int slack = sized ? toUnorm8(envelope.at(x, y)[0]) : 0;
+      if (slack > threshold) {
+        const float k = 0.6f + 0.4f * std::min(1.0f, float(slack) / 64.0f);
+        o[0] = k, o[1] = 0, o[2] = k;
+      } else {
+        for (int ch = 0; ch < 3; ++ch) o[ch] = r[ch] / 3.0f;
+      }
+    }
+  return out;
+}
+
 Image loadEnvelope(const SceneEntry& entry) {
   const fs::path file = envelopeFile(entry);
   std::error_code error;

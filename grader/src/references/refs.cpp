@@ -178,19 +178,28 @@ std::size_t renderEnvelopes(const Selection& s, const RefsOptions& options, cons
   return failures;
 }
 
-// "02_lighting: 812 stiff pixels in 9 scenes; flagged (over 1%): a, b" per exercise.
-void reportStiffness(const std::map<std::string, std::vector<std::pair<std::string, double>>>& stiff,
-                     std::ostream& out) {
+// One scene's stiffness: its pixels with slack above the threshold, and their share.
+struct Stiffness {
+  std::string scene;
+  long pixels = 0;
+  double fraction = 0;
+};
+
+// "02_lighting: 812 stiff pixels in 9 of 61 scenes; flagged (over 1% stiff): a, b" per exercise.
+void reportStiffness(const std::map<std::string, std::vector<Stiffness>>& stiff, std::ostream& out) {
   for (const auto& [exercise, scenes] : stiff) {
-    long scenes_with = 0;
+    long scenes_with = 0, pixels = 0;
     std::string flagged;
-    for (const auto& [name, fraction] : scenes) {
-      scenes_with += fraction > 0;
-      if (fraction > kIllPosedStiffFraction) flagged += (flagged.empty() ? "" : ", ") + name;
+    for (const Stiffness& s : scenes) {
+      scenes_with += s.pixels > 0;
+      pixels += s.pixels;
+      if (s.fraction > kIllPosedStiffFraction) flagged += (flagged.empty() ? "" : ", ") + s.scene;
     }
-    out << exercise << ": " << scenes_with << " of " << scenes.size() << " scenes have stiff pixels (slack above the threshold)"
-        << (flagged.empty() ? "" : "; flagged (over " + std::to_string(int(kIllPosedStiffFraction * 100)) +
-                                       "% stiff): " + flagged)
+    out << exercise << ": " << pixels << " stiff pixels (slack above the threshold) in " << scenes_with << " of "
+        << scenes.size() << " scenes"
+        << (flagged.empty() ? "; none flagged"
+                            : "; flagged (over " + std::to_string(int(kIllPosedStiffFraction * 100)) +
+                                  "% stiff): " + flagged)
         << "\n";
   }
 }
@@ -248,7 +257,7 @@ int updateReferences(const RefsOptions& options, std::ostream& out) {
     }
   }
   if (options.kinds.envelopes) {
-    std::map<std::string, std::vector<std::pair<std::string, double>>> stiff;
+    std::map<std::string, std::vector<Stiffness>> stiff;
     std::vector<std::string> unavailable;
     const auto code_variants = codeVariantModules(options, unavailable);
     for (const auto& name : unavailable) {
@@ -263,7 +272,7 @@ int updateReferences(const RefsOptions& options, std::ostream& out) {
       if (!fs::exists(e.reference)) return true;  // no reference, no envelope
       const Image envelope = envelopeFrom(readImage(e.reference), variants);
       const long pixels = stiffPixels(envelope), wide = stiffPixels(envelope, job.tolerance.channel_threshold);
-      stiff[e.exercise].emplace_back(e.name, double(wide) / std::max(1.0, double(envelope.width) * envelope.height));
+      stiff[e.exercise].push_back({e.name, wide, double(wide) / std::max(1.0, double(envelope.width) * envelope.height)});
       removeIfPresent(envelopeFile(e));
       if (pixels == 0) return true;
       fs::create_directories(envelopeFile(e).parent_path());

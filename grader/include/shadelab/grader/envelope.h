@@ -56,6 +56,10 @@ bool covers(const Image& outer, const Image& inner);
 // envelope wide, where the slack exceeds the scene's channel threshold.
 long stiffPixels(const Image& envelope, int steps = 0);
 
+// For the report: the reference dimmed to a third, with its stiff pixels
+// (slack above `threshold`) in magenta, brighter where the slack is wider.
+Image stiffOverlay(const Image& reference, const Image& envelope, int threshold);
+
 // The stored envelope of a scene, or an empty image (no slack).
 Image loadEnvelope(const SceneEntry& entry);
 
