@@ -28,6 +28,7 @@ add_library(shadelab_framework STATIC
   src/render.cpp
   src/implementation.cpp
   src/call_recorder.cpp
+  src/substitution.cpp
   src/remote/framing.cpp
   src/remote/channel.cpp
   src/remote/client.cpp

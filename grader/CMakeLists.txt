@@ -19,6 +19,7 @@ add_library(shadelab_grader STATIC
   src/isolation/worker.cpp
   # grading/: one implementation's scenes and unit tests to a verdict
   src/grading/grade.cpp
+  src/grading/localise.cpp
   src/grading/tolerance.cpp
   src/grading/unit_tests.cpp
   # report/: the verdict as a table, results.json, JUnit, Gradescope, HTML

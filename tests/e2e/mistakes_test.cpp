@@ -17,13 +17,20 @@ namespace {
 struct Graded {
   std::set<std::string> failing, passing, failing_public;
   std::set<std::string> named;  // failing scenes whose report names this very mistake
+  std::set<std::string> mislocalised;  // failing scenes whose "look at" is not a task the mistake's hint names
   std::map<std::string, shadelab::Scene> scenes;
 };
 
 Graded gradeMistake(const std::string& mistake) {
   const fs::path json = tempDir(mistake) / "grade.json";
-  const CommandResult run = runShadelab("grade --held-out --impl " + moduleFile("shadelab_mistake_" + mistake).string() +
-                                        " --json " + json.string());
+  const CommandResult run = runShadelab("grade --held-out --unit-tests --impl " +
+                                        moduleFile("shadelab_mistake_" + mistake).string() + " --json " + json.string());
+  // The tasks the mistake lies in: the tags its hint names, "(EX2.3)".
+  const std::string hint = readJson(fs::path(SHADELAB_SOURCE_ROOT) / "solutions/mistakes.json")[mistake]["hint"];
+  std::set<std::string> tasks;
+  static const std::regex tag(R"(EX\d+\.\d+)");
+  for (auto it = std::sregex_iterator(hint.begin(), hint.end(), tag); it != std::sregex_iterator(); ++it)
+    tasks.insert(it->str());
   Graded g;
   EXPECT_EQ(run.exit_code, 1) << mistake << " must fail something:\n" << run.output;
   const nlohmann::json report = readJson(json);
@@ -37,6 +44,10 @@ Graded gradeMistake(const std::string& mistake) {
     // Public or held-out is the scene's folder (exercises/ or solutions/), as the grader says.
     if (s["status"] == "fail" && s["visibility"] == "public") g.failing_public.insert(id);
     if (s["status"] == "fail" && s["mistake"].is_object() && s["mistake"]["name"] == mistake) g.named.insert(id);
+    // Substitution and the unit tests point at the task the mistake lies in.
+    const std::string look_at = s["localisation"]["look_at"];
+    if (s["status"] == "fail" && !tasks.count(look_at.substr(0, look_at.find(' '))))
+      g.mislocalised.insert(id + " (look at \"" + look_at + "\": " + s["localisation"]["explanation"].get<std::string>() + ")");
   }
   return g;
 }
@@ -52,6 +63,7 @@ void expectFailsExactlyWhere(const std::string& mistake, const std::function<boo
                                 << "missing? run `shadelab refs update --only mistakes`)";
   for (const auto& id : g.failing)
     EXPECT_TRUE(affected(g.scenes.at(id))) << mistake << " fails " << id << ", which it should not affect";
+  for (const auto& id : g.mislocalised) ADD_FAILURE() << mistake << " is localised elsewhere on " << id;
 }
 
 bool any(const shadelab::Scene& s, const std::function<bool(const shadelab::Object&)>& f) {

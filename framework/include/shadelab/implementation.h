@@ -36,6 +36,12 @@ class Implementation {
   // Implementation per process (the scene child's), on any thread.
   void recordCalls();
   static std::vector<std::string> takeCalls();
+  // Fault localisation (docs/mistakes.md, "Which function"): from now on the
+  // framework calls `donor`'s entry for each named function ("EX2.3
+  // phongSpecular") instead of this module's; the module's own functions
+  // still call their own. Before recordCalls. One per process (the scene
+  // child's). Throws ImplementationError for a name that is not declared.
+  void substitute(std::unique_ptr<Implementation> donor, const std::vector<std::string>& functions);
   // ex01(), ex02(), ...: each exercise's table (shadelab/module/exercises.h).
 #define SHADELAB_TABLE_GETTER(number, ns, Table, FUNCTIONS) \
   const Table& ns() const { return *ns##_; }
@@ -48,6 +54,7 @@ class Implementation {
   const Table* table(const char* symbol) const;
   std::filesystem::path path_;
   void* handle_ = nullptr;
+  std::unique_ptr<Implementation> donor_;  // kept loaded while its entries are in the tables
 #define SHADELAB_TABLE_POINTER(number, ns, Table, FUNCTIONS) const Table* ns##_ = nullptr;
   SHADELAB_EXERCISES(SHADELAB_TABLE_POINTER)
 #undef SHADELAB_TABLE_POINTER

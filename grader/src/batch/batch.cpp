@@ -255,6 +255,8 @@ void gradeOne(const BatchOptions& o, const std::string& id, const std::string& h
   GradeOptions g{o.root, id, o.workers, o.patterns, /*include_held_out=*/true, student / "report", {}};
   g.workers.module = build.ok ? build.module : o.build_dir / "modules" / "shadelab_exercises.so";
   if (o.unit_tests) g.unit_tests_dir = o.build_dir / "tests";
+  if (const fs::path reference = o.build_dir / "modules" / "shadelab_solutions.so"; build.ok && fs::exists(reference))
+    g.reference_module = reference;  // localise failing scenes by substitution
   GradeRun run = grade(g);
   if (status == "compile error") {
     for (auto& scene : run.scenes) {

@@ -110,9 +110,12 @@ int renderCommand(const Common& c, const std::string& scene_arg, const std::stri
 }
 
 int gradeCommand(const Common& c, const std::vector<std::string>& patterns, const std::string& report,
-                 const std::string& json, bool held_out, bool unit_tests) {
+                 const std::string& json, bool held_out, bool unit_tests, bool localise) {
   GradeOptions options{c.root, c.impl, c.workers(c.impl), patterns, held_out, report, {}};
   if (unit_tests) options.unit_tests_dir = executableDir() / "tests";
+  // Where the reference is built (not in the student kit), failing scenes are localised by substitution.
+  const fs::path reference = resolveImplementation("solutions", executableDir() / "modules");
+  if (localise && c.impl != "solutions" && fs::exists(reference)) options.reference_module = reference;
   const GradeRun run = grade(options);
   if (run.scenes.empty()) {
     std::cerr << "no scene matches";
@@ -219,6 +222,9 @@ int main(int argc, char** argv) {
   grade_cmd->add_option("--json", json_file, "also write the JSON record here");
   grade_cmd->add_flag("--held-out", held_out, "include held-out scenes (instructors)");
   grade_cmd->add_flag("--unit-tests", unit_tests, "also run the exercises' unit tests: one point per task's group");
+  bool no_localise = false;
+  grade_cmd->add_flag("--no-localise", no_localise,
+                      "do not re-render failing scenes with the reference's functions to find the faulty one");
   addImpl(grade_cmd, common);
   addRoot(grade_cmd, common);
   addWorkers(grade_cmd, common);
@@ -287,7 +293,7 @@ int main(int argc, char** argv) {
     requestedGlBackend();  // an unknown SHADELAB_GL is a usage error, before any work
     if (*list) return listCommand(common, list_json, list_held_out);
     if (*render) return renderCommand(common, render_scene, render_out);
-    if (*grade_cmd) return gradeCommand(common, patterns, report_dir, json_file, held_out, unit_tests);
+    if (*grade_cmd) return gradeCommand(common, patterns, report_dir, json_file, held_out, unit_tests, !no_localise);
     if (*sweep_cmd) return sweepCommand(common, sweep_scene, sweep_out);
     if (*batch_merge) {
       std::vector<fs::path> shards(merge_shards.begin(), merge_shards.end());

@@ -1,6 +1,7 @@
 #include "shadelab/grader/grade.h"
 
 #include "shadelab/grader/envelope.h"
+#include "shadelab/grader/localise.h"
 
 #include <chrono>
 #include <cstdio>
@@ -49,7 +50,8 @@ Status statusOf(Outcome outcome) {
   return Status::Error;
 }
 
-void writeImages(SceneGrade& g, const Image& actual, const Image* expected, const fs::path& report_dir) {
+void writeImages(SceneGrade& g, const Image& actual, const Image* expected, const Image& envelope,
+                 const fs::path& report_dir) {
   const fs::path base = report_dir / g.entry.exercise / g.entry.name;
   g.files["actual"] = base.string() + ".actual.png";
   writeImage(g.files["actual"], actual);
@@ -61,6 +63,9 @@ void writeImages(SceneGrade& g, const Image& actual, const Image* expected, cons
   writeImage(g.files["difference"], differenceImage(actual, *expected));
   g.files["heatmap"] = base.string() + ".heatmap.png";
   writeImage(g.files["heatmap"], heatmapImage(g.comparison));
+  if (g.comparison.stiff_pixels == 0) return;
+  g.files["stiff"] = base.string() + ".stiff.png";
+  writeImage(g.files["stiff"], stiffOverlay(*expected, envelope, g.tolerance.channel_threshold));
 }
 
 // The comparison's verdict and credit, with what the numbers alone miss: a
@@ -186,17 +191,19 @@ GradeRun grade(const GradeOptions& options) {
     g.message = r.message;
     explainNeededStub(g);
     std::optional<Image> expected;
+    Image envelope;
     if (r.outcome == Outcome::Rendered) {
       if (!fs::exists(g.entry.reference)) {
         g.status = Status::MissingReference;
         g.message = "no reference image " + g.entry.reference.string() + "; run `shadelab refs update`";
       } else {
         expected = readImage(g.entry.reference);
-        g.comparison = compareImages(r.render.image, *expected, g.tolerance, loadEnvelope(g.entry));
+        envelope = loadEnvelope(g.entry);
+        g.comparison = compareImages(r.render.image, *expected, g.tolerance, envelope);
         score(g);
         if (g.status == Status::Fail) g.mistake = closestMistake(r.render.image, g.comparison, g.entry, g.tolerance);
       }
-      if (!options.report_dir.empty()) writeImages(g, r.render.image, expected ? &*expected : nullptr, options.report_dir);
+      if (!options.report_dir.empty()) writeImages(g, r.render.image, expected ? &*expected : nullptr, envelope, options.report_dir);
     }
     run.points += g.points;
     run.max_points += g.max_points;
@@ -211,6 +218,11 @@ GradeRun grade(const GradeOptions& options) {
     run.unit_groups = runUnitTests({options.unit_tests_dir, options.workers.module, options.root, unit_isolation});
     for (const auto& g : run.unit_groups) run.points += g.points, run.max_points += g.max_points;
   }
+  const auto localising = std::chrono::steady_clock::now();
+  run.localisation_renders = localiseFailures(run.scenes, scenes, run.unit_groups, options);
+  run.localisation_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - localising).count();
+  for (auto& g : run.scenes)  // consistent or silent (docs/mistakes.md)
+    if (!mistakeAgreesWithLocalisation(g, !options.unit_tests_dir.empty())) g.mistake.reset();
   for (auto& g : run.scenes)
     if (const std::string terms = termSummary(g.terms); !terms.empty()) g.message += "; " + terms;
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

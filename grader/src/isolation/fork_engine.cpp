@@ -170,6 +170,7 @@ void limit(int resource, rlim_t soft, rlim_t hard) {
   std::atexit(onEarlyExit);
   try {
     auto impl = Implementation::load(options.module);
+    if (!options.substituted.empty()) impl->substitute(Implementation::load(options.donor), options.substituted);
     impl->recordCalls();
     CaughtRender caught = renderCaught(scene, *impl, setup.address_space);
     r.outcome = caught.outcome;
@@ -315,11 +316,14 @@ std::vector<WorkerResult> renderForked(const std::vector<const Scene*>& scenes, 
   // The slots' users load the module from here: its own folder may not be
   // theirs to read (a checkout under a 0700 folder, such as mktemp -d's).
   WorkerOptions child_options = options;
-  if (drop_user && !options.module.empty()) {
-    child_options.module = dir / "module.so";
-    fs::copy_file(options.module, child_options.module);
-    fs::permissions(child_options.module, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
-  }
+  const auto readableCopy = [&](fs::path& module, const char* name) {
+    if (!drop_user || module.empty()) return;
+    fs::copy_file(module, dir / name);
+    module = dir / name;
+    fs::permissions(module, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+  };
+  readableCopy(child_options.module, "module.so");
+  readableCopy(child_options.donor, "donor.so");
 
   const int slots = std::clamp(options.jobs, 1, 256);
   const rlim_t cpus = std::max(1u, std::thread::hardware_concurrency());

@@ -58,7 +58,9 @@ bool under(const fs::path& path, const fs::path& folder) {
 
 // The bwrap command line: only the system (jail.h's systemView: /usr and
 // its links, the loader's cache, fresh /dev, /proc, /tmp, /var/tmp and
-// /dev/shm) and, read-only at their own paths, the module under test, the
+// /dev/shm) and, read-only at their own paths, the module under test (for
+// fault localisation also the reference module that lends it functions: its
+// renders give the grader a pass or fail, never an image or a message), the
 // folders on LD_LIBRARY_PATH and the shader cache. The repository, the build,
 // --out, other submissions, home folders and /run's sockets simply do not
 // exist in there. No network; its own pid, ipc and uts namespaces.
@@ -91,6 +93,7 @@ std::vector<std::string> bwrapCommand(const fs::path& bwrap, const WorkerOptions
     argv.insert(argv.end(), {"--ro-bind", real.string(), absolute.string()});
   };
   if (!options.module.empty()) bind(options.module);
+  if (!options.donor.empty()) bind(options.donor);
   if (const char* paths = std::getenv("LD_LIBRARY_PATH")) {  // a locally built Mesa, say
     std::stringstream dirs(paths);
     std::string dir;

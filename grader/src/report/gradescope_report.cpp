@@ -13,6 +13,9 @@ nlohmann::json gradescopeJson(const GradeRun& run) {
     const bool accepted = s.status == Status::Pass || s.status == Status::Warn;
     passed += accepted;
     std::string output = std::string(toString(s.status)) + (s.message.empty() ? "" : ": " + s.message);
+    if (!s.localisation.explanation.empty())
+      output += "\n" + (s.localisation.look_at.empty() ? "" : "Look at " + s.localisation.look_at + ": ") +
+                s.localisation.explanation;
     if (s.mistake) output += "\nLooks like a known mistake: " + s.mistake->mistake.summary + " " + s.mistake->mistake.hint;
     if (!s.roles.tests.empty()) output += "\nThis scene tests: " + joinCalls(s.roles.tests);
     if (!s.roles.also_calls.empty()) output += "\nIt also calls: " + joinCalls(s.roles.also_calls);

@@ -3,6 +3,7 @@
 // served as is. Scenes that need attention come first, fully open; passing ones
 // are folded.
 #include "shadelab/grader/report.h"
+#include "shadelab/grader/localise.h"
 
 #include "report/markup.h"
 
@@ -127,6 +128,11 @@ class Page {
       out_ << "<tr><td>" << esc(name) << "</td><td>" << e.accepted << " / " << e.scenes << "</td><td>" << num(e.points)
            << " / " << num(e.max) << "</td></tr>\n";
     out_ << "</table>\n";
+    if (const auto fix = tasksToFix(run_); !fix.empty()) {
+      out_ << "<p class=\"fix-first\"><b>Fix first:</b>";
+      for (const auto& [task, points] : fix) out_ << " <code>" << esc(task) << "</code> (" << num(points) << " points)";
+      out_ << "</p>\n";
+    }
     if (!run_.unit_groups.empty()) {
       out_ << "<table class=\"units\"><caption>unit tests: one point per task, shared by its tests</caption>"
               "<tr><th>task</th><th>status</th><th>tests</th><th>points</th><th>first failure</th></tr>\n";
@@ -187,6 +193,9 @@ class Page {
          << esc(s.title) << (s.entry.visibility == Visibility::Hidden ? " <i>(held-out)</i>" : "")
          << " <span class=\"points\">" << num(s.points) << " / " << num(s.max_points) << "</span></summary>\n";
     if (!s.message.empty()) out_ << "<p class=\"reason\">" << esc(s.message) << "</p>\n";
+    if (!s.localisation.explanation.empty())
+      out_ << "<p class=\"look-at\">" << (s.localisation.look_at.empty() ? "" : "<b>Look at <code>" + esc(s.localisation.look_at) + "</code></b>: ")
+           << esc(s.localisation.explanation) << "</p>\n";
     if (s.mistake)
       out_ << "<p class=\"mistake\"><b>Looks like a known mistake:</b> " << esc(s.mistake->mistake.summary) << "<br>"
            << esc(s.mistake->mistake.hint) << "</p>\n";
@@ -214,12 +223,13 @@ class Page {
   void views(const SceneGrade& s) {
     const std::string actual = image(s, "actual"), expected = image(s, "expected");
     if (actual.empty()) return;
-    const std::string heat = image(s, "heatmap"), diff = image(s, "difference");
+    const std::string heat = image(s, "heatmap"), diff = image(s, "difference"), stiff = image(s, "stiff");
     out_ << "<div class=\"views\" data-view=\"side\"><div class=\"tabs\">"
          << "<button data-view=\"side\">side by side</button>";
     if (!expected.empty()) out_ << "<button data-view=\"slider\">slider</button><button data-view=\"onion\">onion</button>";
     if (!heat.empty()) out_ << "<button data-view=\"heatmap\">heatmap</button>";
     if (!diff.empty()) out_ << "<button data-view=\"difference\">difference &times;8</button>";
+    if (!stiff.empty()) out_ << "<button data-view=\"stiff\">stiff pixels</button>";
     out_ << "</div>\n<div class=\"view side\"><figure><img loading=\"lazy\" src=\"" << esc(actual)
          << "\" alt=\"your render\"><figcaption>yours</figcaption></figure>";
     if (!expected.empty())
@@ -237,6 +247,11 @@ class Page {
     if (!diff.empty())
       out_ << "<div class=\"view difference\"><img loading=\"lazy\" src=\"" << esc(diff)
            << "\" alt=\"difference\"><p class=\"note\">|yours &minus; reference| &times; 8</p></div>\n";
+    if (!stiff.empty())
+      out_ << "<div class=\"view stiff\"><img loading=\"lazy\" src=\"" << esc(stiff)
+           << "\" alt=\"stiff pixels\"><p class=\"note\">magenta: the " << s.comparison.stiff_pixels
+           << " pixels where the scene is stiff (a few ulps move the reference itself); a difference there is "
+              "allowed up to the envelope</p></div>\n";
     out_ << "</div>\n";
   }
 
@@ -306,7 +321,7 @@ summary{cursor:pointer;padding:4px 0}.points{float:right;font-variant-numeric:ta
 .tabs button{border:1px solid #c9ced6;background:#f3f4f6;padding:3px 10px;border-radius:4px;cursor:pointer;margin-right:4px}
 .tabs button.active{background:#0969da;color:#fff;border-color:#0969da}
 .view{display:none;margin:8px 0}.views[data-view=side] .side,.views[data-view=slider] .stack,.views[data-view=onion] .stack,
-.views[data-view=heatmap] .heatmap,.views[data-view=difference] .difference{display:block}
+.views[data-view=heatmap] .heatmap,.views[data-view=difference] .difference,.views[data-view=stiff] .stiff{display:block}
 .side figure{display:inline-block;margin:0 12px 0 0}figure{margin:0}figcaption{font-size:12px;color:#555}
 img{image-rendering:pixelated;width:256px;height:auto;background:#000}
 .stack-box{position:relative;display:inline-block;line-height:0}.stack-box img.over{position:absolute;left:0;top:0}
@@ -314,7 +329,7 @@ img{image-rendering:pixelated;width:256px;height:auto;background:#000}
 .term-grid{display:flex;flex-wrap:wrap;gap:12px}.term img{width:128px;margin-right:4px}.term.fail figcaption b{color:#cf222e}
 dl.metrics{display:grid;grid-template-columns:max-content 1fr;gap:2px 12px;font-size:13px}dt{color:#555}dd{margin:0}
 .swatch{display:inline-block;width:12px;height:12px;border:1px solid #999;margin-right:4px;vertical-align:middle}
-.functions code{font-size:12px;background:#f3f4f6;padding:0 4px;border-radius:3px}
+.look-at{background:#eef6ff;border-left:4px solid #0969da;padding:6px 10px}.fix-first code,.functions code{font-size:12px;background:#f3f4f6;padding:0 4px;border-radius:3px}
 body.only-attention .card.pass{display:none}
 )css";
 

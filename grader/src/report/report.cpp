@@ -1,5 +1,7 @@
 #include "shadelab/grader/report.h"
 
+#include "shadelab/grader/localise.h"
+
 #include "shadelab/atomic_file.h"
 
 #include <algorithm>
@@ -77,6 +79,9 @@ void printTable(const GradeRun& run, std::ostream& out) {
         << pad(compared ? fixed(100 * s.comparison.failing_fraction, 2) + "%" : "-", 10)
         << (s.status == Status::NotImplemented ? std::string("-") : fixed(s.render_ms, 1)) << "\n";
     if (s.status != Status::Pass) out << "    " << s.message << "\n";
+    if (!s.localisation.explanation.empty())
+      out << "    " << (s.localisation.look_at.empty() ? "" : "look at " + s.localisation.look_at + ": ")
+          << s.localisation.explanation << "\n";
     if (s.mistake)
       out << "    looks like a known mistake: " << s.mistake->mistake.summary << "\n      " << s.mistake->mistake.hint
           << "\n";
@@ -94,6 +99,11 @@ void printTable(const GradeRun& run, std::ostream& out) {
       if (g.status != "pass" && !g.message.empty()) out << "    " << g.message.substr(0, g.message.find('\n')) << "\n";
     }
   }
+  if (const auto fix = tasksToFix(run); !fix.empty()) {
+    out << "fix first:";
+    for (const auto& [task, points] : fix) out << " " << task << " (" << fixed(points, 1) << " points);";
+    out << "\n";
+  }
   const auto accepted = [](const SceneGrade& s) { return s.status == Status::Pass || s.status == Status::Warn; };
   out << "total " << fixed(run.points, 1) << "/" << fixed(run.max_points, 1) << " points, "
       << std::count_if(run.scenes.begin(), run.scenes.end(), accepted) << "/" << run.scenes.size()
@@ -102,6 +112,12 @@ void printTable(const GradeRun& run, std::ostream& out) {
   out << "\n";
   if (!run.held_out_included)
     out << "these are the public checks; held-out scenes are graded when your work is submitted\n";
+}
+
+static nlohmann::json tasksJson(const GradeRun& run) {
+  nlohmann::json tasks = nlohmann::json::array();
+  for (const auto& [task, points] : tasksToFix(run)) tasks.push_back({{"task", task}, {"points", points}});
+  return tasks;
 }
 
 nlohmann::json toJson(const GradeRun& run) {
@@ -124,7 +140,11 @@ nlohmann::json toJson(const GradeRun& run) {
         {"status", toString(s.status)}, {"message", s.message},
         {"points", s.points}, {"max_points", s.max_points}, {"render_ms", s.render_ms},
         {"tolerance", toleranceJson(s.tolerance)}, {"metrics", comparisonJson(s.comparison)},
-        {"terms", terms}, {"mistake", mistake}, {"gl_errors", s.gl_errors}, {"files", files},
+        {"terms", terms}, {"mistake", mistake},
+        {"localisation", {{"look_at", s.localisation.look_at}, {"fixed_by", s.localisation.fixed_by},
+                          {"failing_units", s.localisation.failing_units},
+                          {"substitution_tried", s.localisation.substitution_tried},
+                          {"explanation", s.localisation.explanation}}}, {"gl_errors", s.gl_errors}, {"files", files},
         {"numeric", {{"nan", s.numeric.nan}, {"inf", s.numeric.inf}, {"negative", s.numeric.negative},
                      {"first_pixel", {s.numeric.first_x, s.numeric.first_y}}}},
         {"renderer", {{"backend", s.gl.backend}, {"version", s.gl.version}, {"renderer", s.gl.renderer},
@@ -141,6 +161,8 @@ nlohmann::json toJson(const GradeRun& run) {
   return {{"implementation", run.implementation}, {"points", run.points}, {"max_points", run.max_points},
           {"unit_tests", units},
           {"isolation", toString(run.isolation)},
+          {"tasks_to_fix", tasksJson(run)},
+          {"localisation", {{"renders", run.localisation_renders}, {"seconds", run.localisation_seconds}}},
           {"seconds", run.seconds}, {"all_passed", run.allPassed()}, {"held_out_included", run.held_out_included},
           {"renderer", renderer}, {"compiler", compilerDescription()}, {"scenes", scenes}};
 }

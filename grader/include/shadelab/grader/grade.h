@@ -42,6 +42,16 @@ struct TermCheck {
   std::string message;
 };
 
+// Which of the student's functions a failing scene's error comes from (localise.h).
+struct Localisation {
+  // Replaced by the reference's, these (one, or a pair) make the scene pass.
+  std::vector<std::string> fixed_by;
+  bool substitution_tried = false;
+  std::vector<std::string> failing_units;  // the scene's tasks whose unit tests fail
+  std::string look_at;                     // the task to look at first ("" = unknown)
+  std::string explanation;                 // in words, for the reports
+};
+
 struct SceneGrade {
   SceneEntry entry;
   std::string title;
@@ -58,6 +68,7 @@ struct SceneGrade {
   NumericIssues numeric;
   std::vector<TermCheck> terms;           // failing lit scenes only
   std::optional<MistakeMatch> mistake;    // failing scenes: the known mistake it looks like, if close
+  Localisation localisation;              // failing scenes
   // "actual", "expected", "difference", "heatmap", "<term>.actual", "<term>.expected"
   std::map<std::string, std::filesystem::path> files;
 };
@@ -70,6 +81,9 @@ struct GradeOptions {
   bool include_held_out = false;
   std::filesystem::path report_dir;   // images go here (empty = none)
   std::filesystem::path unit_tests_dir;  // run the exercises' unit tests from here too (empty = no)
+  // The reference solutions' module: failing scenes are localised by
+  // substitution (localise.h). Empty: by the unit tests alone.
+  std::filesystem::path reference_module;
 };
 
 struct GradeRun {
@@ -80,6 +94,8 @@ struct GradeRun {
   double seconds = 0;
   bool held_out_included = false;
   Isolation isolation = Isolation::Rlimits;  // how student code was isolated (docs/isolation.md)
+  int localisation_renders = 0;              // the substitution renders it took
+  double localisation_seconds = 0;
   bool allPassed() const;
 };
 

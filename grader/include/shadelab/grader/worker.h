@@ -58,6 +58,10 @@ struct WorkerOptions {
   Sandbox sandbox = Sandbox::None;
   bool trusted = false;          // the instructor's solutions: keep the grader's user id, no sandbox under Auto
   std::uint64_t address_space_bytes = 0;  // per scene; 0 = defaultAddressSpaceLimit()
+  // Fault localisation: the framework calls these functions ("EX2.3
+  // phongSpecular") from `donor` (the reference solutions) instead of `module`.
+  std::filesystem::path donor;
+  std::vector<std::string> substituted;
 };
 
 // One result per scene, in the same order.

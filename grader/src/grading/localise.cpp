@@ -1,0 +1,152 @@
+// Fault localisation by substitution, with the unit tests as a second witness
+// (shadelab/grader/localise.h).
+#include "shadelab/grader/localise.h"
+
+#include "shadelab/grader/envelope.h"
+#include "shadelab/implementation.h"
+
+#include <algorithm>
+#include <map>
+#include <regex>
+#include <set>
+
+namespace shadelab::grader {
+
+namespace {
+
+// A pair is tried only for scenes that called at most this many functions (15 pairs).
+constexpr std::size_t kMaxCallsForPairs = 6;
+
+bool contains(const std::vector<std::string>& list, const std::string& item) {
+  return std::find(list.begin(), list.end(), item) != list.end();
+}
+
+// Renders `indices` (failing scenes) with `replaced` from the reference and
+// records `replaced` in each scene it makes pass. Only pass or fail is kept:
+// the render's image and message are the student's code's to shape.
+int tryReplacement(std::vector<SceneGrade>& grades, const std::vector<Scene>& scenes,
+                   const std::vector<std::size_t>& indices, const std::vector<std::string>& replaced,
+                   const GradeOptions& options) {
+  if (indices.empty()) return 0;
+  std::vector<const Scene*> batch;
+  for (std::size_t i : indices) batch.push_back(&scenes[i]);
+  WorkerOptions workers = options.workers;
+  workers.donor = options.reference_module;
+  workers.substituted = replaced;
+  const auto results = renderInWorkers(batch, workers);
+  for (std::size_t k = 0; k < indices.size(); ++k) {
+    SceneGrade& g = grades[indices[k]];
+    if (results[k].outcome != Outcome::Rendered) continue;
+    const Comparison c =
+        compareImages(results[k].render.image, readImage(g.entry.reference), g.tolerance, loadEnvelope(g.entry));
+    if (c.passed)
+      for (const auto& f : replaced) g.localisation.fixed_by.push_back(f);
+  }
+  return static_cast<int>(indices.size());
+}
+
+int substitute(std::vector<SceneGrade>& grades, const std::vector<Scene>& scenes,
+               const std::vector<std::size_t>& failing, const GradeOptions& options) {
+  int renders = 0;
+  // One batch per function: every failing scene that called it.
+  for (const std::string& f : declaredFunctions()) {
+    std::vector<std::size_t> calling;
+    for (std::size_t i : failing)
+      if (contains(grades[i].functions, f)) calling.push_back(i);
+    renders += tryReplacement(grades, scenes, calling, {f}, options);
+  }
+  // Pairs, for the scenes no single replacement fixed.
+  std::map<std::pair<std::string, std::string>, std::vector<std::size_t>> pairs;
+  for (std::size_t i : failing) {
+    const auto& calls = grades[i].functions;
+    if (!grades[i].localisation.fixed_by.empty() || calls.size() < 2 || calls.size() > kMaxCallsForPairs) continue;
+    for (std::size_t a = 0; a < calls.size(); ++a)
+      for (std::size_t b = a + 1; b < calls.size(); ++b) pairs[{calls[a], calls[b]}].push_back(i);
+  }
+  for (const auto& [pair, indices] : pairs) {
+    std::vector<std::size_t> open;  // not fixed by an earlier pair
+    for (std::size_t i : indices)
+      if (grades[i].localisation.fixed_by.empty()) open.push_back(i);
+    renders += tryReplacement(grades, scenes, open, {pair.first, pair.second}, options);
+  }
+  for (std::size_t i : failing) grades[i].localisation.substitution_tried = true;
+  return renders;
+}
+
+std::string joined(const std::vector<std::string>& names, const char* last) {
+  std::string text;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    text += (i == 0 ? "" : i + 1 == names.size() ? last : ", ") + names[i];
+  return text;
+}
+
+// The task to look at and the sentence that says why. A failing unit test of
+// one of the scene's tasks is the most specific witness: substitution can only
+// replace what the framework calls (shade), not what that calls (lambert). A
+// task the framework called whose replacement did not fix the scene is not it.
+void conclude(Localisation& l, const std::vector<std::string>& called) {
+  const bool by_substitution = !l.fixed_by.empty();
+  if (by_substitution)
+    std::erase_if(l.failing_units, [&](const std::string& u) { return contains(called, u) && !contains(l.fixed_by, u); });
+  if (!l.failing_units.empty()) l.look_at = l.failing_units.front();
+  else if (by_substitution) l.look_at = l.fixed_by.front();
+  if (by_substitution)
+    l.explanation = "passes when your " + joined(l.fixed_by, " and ") + (l.fixed_by.size() > 1 ? " are" : " is") +
+                    " replaced by the reference's: the bug is there, or in what " +
+                    (l.fixed_by.size() > 1 ? "they call" : "it calls");
+  else if (l.substitution_tried)
+    l.explanation = "no single function (or pair) replaced by the reference's makes it pass";
+  if (!l.failing_units.empty())
+    l.explanation += std::string(l.explanation.empty() ? "" : "; ") + "the unit tests of " +
+                     joined(l.failing_units, " and ") + " fail: look there first";
+}
+
+}  // namespace
+
+int localiseFailures(std::vector<SceneGrade>& grades, const std::vector<Scene>& scenes,
+                     const std::vector<UnitGroup>& unit_groups, const GradeOptions& options) {
+  std::vector<std::size_t> failing;
+  for (std::size_t i = 0; i < grades.size(); ++i)
+    if (grades[i].status == Status::Fail) failing.push_back(i);
+  const int renders = options.reference_module.empty() ? 0 : substitute(grades, scenes, failing, options);
+  std::set<std::string> failing_units;
+  for (const UnitGroup& u : unit_groups)
+    if (u.status != "pass") failing_units.insert(u.name);
+  for (std::size_t i : failing) {
+    Localisation& l = grades[i].localisation;
+    // The scene's tasks, helpers included, as the reference's render called them.
+    for (const std::string& task : referenceCalls(grades[i].entry))
+      if (failing_units.count(task)) l.failing_units.push_back(task);
+    conclude(l, grades[i].functions);
+  }
+  return renders;
+}
+
+bool mistakeAgreesWithLocalisation(const SceneGrade& g, bool unit_tests_ran) {
+  if (!g.mistake) return true;
+  const Localisation& l = g.localisation;
+  if (l.fixed_by.empty() && l.failing_units.empty()) return true;  // nothing to contradict it
+  std::set<std::string> suspects(l.fixed_by.begin(), l.fixed_by.end());
+  suspects.insert(l.failing_units.begin(), l.failing_units.end());
+  if (!unit_tests_ran && !l.fixed_by.empty())  // what the replaced functions may call
+    for (const std::string& task : referenceCalls(g.entry))
+      if (!contains(g.functions, task)) suspects.insert(task);
+  // The mistake's tasks are the tags its hint names, "(EX2.3)".
+  static const std::regex tag(R"(EX\d+\.\d+)");
+  const std::string& hint = g.mistake->mistake.hint;
+  for (auto it = std::sregex_iterator(hint.begin(), hint.end(), tag); it != std::sregex_iterator(); ++it)
+    for (const std::string& suspect : suspects)
+      if (suspect.starts_with(it->str() + " ")) return true;
+  return false;
+}
+
+std::vector<std::pair<std::string, double>> tasksToFix(const GradeRun& run) {
+  std::map<std::string, double> lost;
+  for (const SceneGrade& g : run.scenes)
+    if (!g.localisation.look_at.empty()) lost[g.localisation.look_at] += g.max_points - g.points;
+  std::vector<std::pair<std::string, double>> ranked(lost.begin(), lost.end());
+  std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  return ranked;
+}
+
+}  // namespace shadelab::grader
