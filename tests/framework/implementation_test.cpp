@@ -182,6 +182,28 @@ TEST(Implementation, TwoModulesInOneProcessStaySeparate) {
   EXPECT_EQ(solutions->ex01().floatToUnorm8(0.0f), 0) << "solutions' floatToUnorm8 after the exercises' threw";
 }
 
+// Fault localisation: one function taken from another module, the rest the module's own.
+TEST(Implementation, SubstituteTakesOnlyTheNamedFunctionsFromTheDonor) {
+  if (!fs::exists(kSolutions)) GTEST_SKIP() << "no solutions module (a student kit): " << kSolutions;
+  auto exercises = loadOrFail(kExercises);
+  ASSERT_TRUE(exercises);
+  const auto throwsNotImplemented = [](const std::function<void()>& call) {
+    try {
+      call();
+    } catch (const NotImplemented&) {
+      return true;
+    }
+    return false;
+  };
+  if (!throwsNotImplemented([&] { exercises->ex01().floatToUnorm8(1.0f); }) ||
+      !throwsNotImplemented([&] { exercises->ex01().unorm8ToFloat(255); }))
+    GTEST_SKIP() << "the exercises module implements EX1.5 or EX1.6: the stubs cannot tell the modules apart";
+  EXPECT_THROW(exercises->substitute(Implementation::load(kSolutions), {"EX1.5 floatToUnorm"}), ImplementationError);
+  exercises->substitute(Implementation::load(kSolutions), {"EX1.5 floatToUnorm8"});
+  EXPECT_EQ(exercises->ex01().floatToUnorm8(1.0f), 255) << "the donor's floatToUnorm8";
+  EXPECT_TRUE(throwsNotImplemented([&] { exercises->ex01().unorm8ToFloat(255); })) << "EX1.6 is still the module's";
+}
+
 // ---- loading what is not a module ------------------------------------------------
 
 TEST(Implementation, MissingModuleSaysToBuild) {
