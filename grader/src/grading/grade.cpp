@@ -115,6 +115,12 @@ void breakDownTerms(std::vector<SceneGrade>& grades, const std::vector<Scene>& s
       check.failing_fraction = c.failing_fraction;
       check.max_error = c.matched_max_error;
       check.message = c.passed ? "matches" : c.reason;
+      // A non-finite value in this term alone (the other terms' renders leave it out).
+      if (const NumericIssues& n = r.render.numeric; n.nan + n.inf > 0)
+        check.message += "; your " + std::string(toString(check.term)) + " term was not finite at " +
+                         std::to_string(n.nan + n.inf) + " channel values (" + std::to_string(n.nan) + " NaN, " +
+                         std::to_string(n.inf) + " infinite; first at pixel " + std::to_string(n.first_x) + ", " +
+                         std::to_string(n.first_y) + ")";
       if (!options.report_dir.empty()) {
         const std::string base = (options.report_dir / g.entry.exercise / g.entry.name).string() + "." + toString(check.term);
         g.files[std::string(toString(check.term)) + ".actual"] = base + ".actual.png";

@@ -48,11 +48,15 @@ int tryReplacement(std::vector<SceneGrade>& grades, const std::vector<Scene>& sc
 int substitute(std::vector<SceneGrade>& grades, const std::vector<Scene>& scenes,
                const std::vector<std::size_t>& failing, const GradeOptions& options) {
   int renders = 0;
-  // One batch per function: every failing scene that called it.
+  // A scene that called one function only: replacing it replaces all the
+  // student code the scene runs, so the answer is known without a render.
+  for (std::size_t i : failing)
+    if (grades[i].functions.size() == 1) grades[i].localisation.fixed_by = grades[i].functions;
+  // One batch per function: every other failing scene that called it.
   for (const std::string& f : declaredFunctions()) {
     std::vector<std::size_t> calling;
     for (std::size_t i : failing)
-      if (contains(grades[i].functions, f)) calling.push_back(i);
+      if (grades[i].functions.size() > 1 && contains(grades[i].functions, f)) calling.push_back(i);
     renders += tryReplacement(grades, scenes, calling, {f}, options);
   }
   // Pairs, for the scenes no single replacement fixed.

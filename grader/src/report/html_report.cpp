@@ -204,9 +204,9 @@ class Page {
       out_ << "<p class=\"reason\">Your output held " << s.numeric.nan << " NaN, " << s.numeric.inf << " infinite and "
            << s.numeric.negative << " negative values (first at pixel " << s.numeric.first_x << ", " << s.numeric.first_y
            << ").</p>\n";
+    terms(s);  // the breakdown before the images (docs/grading.md, "Feedback")
     views(s);
     worstPixels(s);
-    terms(s);
     metrics(s);
     functions("tests:", s.roles.tests);
     functions("also calls:", s.roles.also_calls);
