@@ -143,6 +143,14 @@ TEST(ViewerSceneWriter, EveryPublicSceneRoundTripsWithEdits) {
     const auto allowed = allowedPipelines(edited);
     edited.pipeline = allowed.back();
     const fs::path out = dir.path() / (entry.exercise + "_" + entry.name + ".json");
+    // An OBJ mesh must stay beside its scene (the writer refuses to move it):
+    // copy it along and save the scene as if it lived there.
+    for (const auto& o : edited.objects)
+      if (o.mesh_spec.kind == MeshSpec::Kind::Obj) {
+        fs::copy_file(entry.file.parent_path() / o.mesh_spec.file, dir.path() / o.mesh_spec.file,
+                      fs::copy_options::overwrite_existing);
+        edited.file = out;
+      }
     saveScene(edited, out);
     Scene back;
     ASSERT_NO_THROW(back = loadScene(out)) << readText(out);
