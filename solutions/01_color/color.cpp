@@ -68,7 +68,7 @@ void setShadeModel(ShadeModel model) { glShadeModel(model == ShadeModel::Flat ? 
 
 std::uint8_t floatToUnorm8(float c) {
   if (!(c > 0.0f)) return 0;  // negative, zero and NaN
-  if (c >= 1.0f) return 255;
+  if (c >= 1.0f && !mistake("FloatToUnorm8NoClamp")) return 255;  // without it, 1.5 wraps to 126
   return static_cast<std::uint8_t>(std::lround(255.0f * c));
 }
 
@@ -80,6 +80,7 @@ int provokingVertex(PrimitiveKind kind, int vertexCount) {
 }
 
 Color4 interpolateSmooth(const Color4& c0, const Color4& c1, const Color4& c2, const Vec3& weights) {
+  if (mistake("InterpolateWeightsRotated")) return weights.y * c0 + weights.z * c1 + weights.x * c2;
   return weights.x * c0 + weights.y * c1 + weights.z * c2;
 }
 

@@ -52,7 +52,10 @@ Vec3 reflect(const Vec3& l, const Vec3& n) {
   return -l + 2.0f * glm::dot(n, l) * n;
 }
 
-float lambert(const Vec3& n, const Vec3& l) { return std::max(glm::dot(n, l), 0.0f); }
+float lambert(const Vec3& n, const Vec3& l) {
+  if (mistake("LambertNotClamped")) return glm::dot(n, l);  // a negative diffuse darkens the ambient
+  return std::max(glm::dot(n, l), 0.0f);
+}
 
 float phongSpecular(const Vec3& n, const Vec3& l, const Vec3& v, float shininess) {
   if (!(glm::dot(n, l) > 0.0f) && !mistake("NoNlGate")) return 0.0f;
@@ -65,7 +68,10 @@ float blinnSpecular(const Vec3& n, const Vec3& l, const Vec3& v, float shininess
   return power(std::max(glm::dot(n, h), 0.0f), shininess);
 }
 
-float distanceAttenuation(float d, float k0, float k1, float k2) { return 1.0f / (k0 + k1 * d + k2 * d * d); }
+float distanceAttenuation(float d, float k0, float k1, float k2) {
+  if (mistake("QuadraticAttenuationNotSquared")) return 1.0f / (k0 + k1 * d + k2 * d);
+  return 1.0f / (k0 + k1 * d + k2 * d * d);
+}
 
 float spotlightFactor(const Vec3& light_to_point, const Vec3& spot_direction, float exponent, float cutoff_degrees) {
   if (cutoff_degrees == 180.0f) return 1.0f;
@@ -73,6 +79,7 @@ float spotlightFactor(const Vec3& light_to_point, const Vec3& spot_direction, fl
   const float cutoff_radians =
       mistake("SpotCutoffDegreesAsRadians") ? cutoff_degrees : cutoff_degrees * kPi / 180.0f;
   if (!(c >= std::cos(cutoff_radians))) return 0.0f;
+  if (mistake("SpotExponentIgnored")) return 1.0f;  // a hard-edged cone, no falloff
   return power(std::max(c, 0.0f), exponent);
 }
 
@@ -100,7 +107,9 @@ Color4 shade(const SurfacePoint& point, const Material& m, const std::vector<Lig
     }
     const float diffuse = lambert(n, l);
     const bool blinn = (specular == SpecularModel::Blinn) != mistake("PhongBlinnSwapped");
-    const float spec = blinn ? blinnSpecular(n, l, v, m.shininess) : phongSpecular(n, l, v, m.shininess);
+    const float spec = mistake("SpecularMissing") ? 0.0f
+                       : blinn                     ? blinnSpecular(n, l, v, m.shininess)
+                                                   : phongSpecular(n, l, v, m.shininess);
     Vec3 terms = Vec3(m.ambient) * Vec3(light.ambient) + diffuse * Vec3(m.diffuse) * Vec3(light.diffuse) +
                  spec * Vec3(m.specular) * Vec3(light.specular);
     if (mistake("AttenuationOnEmission") && &light == &lights.front()) terms += scene_color;
@@ -111,6 +120,7 @@ Color4 shade(const SurfacePoint& point, const Material& m, const std::vector<Lig
 }
 
 Vec3 faceNormal(const Vec3& p0, const Vec3& p1, const Vec3& p2) {
+  if (mistake("FaceNormalReversed")) return safeNormalize(glm::cross(p2 - p0, p1 - p0));  // clockwise
   return safeNormalize(glm::cross(p1 - p0, p2 - p0));
 }
 
@@ -129,6 +139,7 @@ std::vector<Vec3> smoothNormals(const Mesh& mesh) {
 
 Mat3 normalMatrix(const Mat4& modelview) {
   if (mistake("NormalMatrixNotInverse")) return Mat3(modelview);
+  if (mistake("NormalMatrixNotTransposed")) return glm::inverse(Mat3(modelview));
   return glm::transpose(glm::inverse(Mat3(modelview)));
 }
 

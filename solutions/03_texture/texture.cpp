@@ -112,7 +112,8 @@ Color4 sampleBilinear(const Texture& t, const Vec2& st, WrapMode ws, WrapMode wt
   const double half = mistake("BilinearNoHalfTexel") ? 0.0 : 0.5;
   const double u = finiteOrZero(st.x) * t.width - half, v = finiteOrZero(st.y) * t.height - half;
   const long long i0 = floorIndex(u, t.width), j0 = floorIndex(v, t.height);
-  const float a = static_cast<float>(u - std::floor(u)), b = static_cast<float>(v - std::floor(v));
+  float a = static_cast<float>(u - std::floor(u)), b = static_cast<float>(v - std::floor(v));
+  if (mistake("BilinearWeightsSwapped")) a = 1 - a, b = 1 - b;  // the far texel weighted as the near one
   const Color4 t00 = fetch(t, i0, j0, ws, wt, border), t10 = fetch(t, i0 + 1, j0, ws, wt, border);
   const Color4 t01 = fetch(t, i0, j0 + 1, ws, wt, border), t11 = fetch(t, i0 + 1, j0 + 1, ws, wt, border);
   return (1 - a) * (1 - b) * t00 + a * (1 - b) * t10 + (1 - a) * b * t01 + a * b * t11;
@@ -132,13 +133,15 @@ Texture halveTexture(const Texture& level) {
       if (dx) sum += level.texel(x + 1, y);
       if (dy) sum += level.texel(x, y + 1);
       if (dx && dy) sum += level.texel(x + 1, y + 1);
-      out.texels[static_cast<std::size_t>(j) * out.width + i] = sum / count;
+      out.texels[static_cast<std::size_t>(j) * out.width + i] =
+          mistake("HalveTextureTakesOneTexel") ? level.texel(x, y) : sum / count;
     }
   return out;
 }
 
 float levelOfDetail(const Vec2& dx, const Vec2& dy, int width, int height) {
   const float rx = std::hypot(dx.x * width, dx.y * height), ry = std::hypot(dy.x * width, dy.y * height);
+  if (mistake("LevelOfDetailWithoutLog2")) return std::max(rx, ry);
   return std::log2(std::max(rx, ry));
 }
 
@@ -167,6 +170,10 @@ Color4 sampleTexture(const std::vector<Texture>& levels, const SamplerState& s, 
 
 int nearestPowerOfTwo(int n) {
   long long power = 1;  // 64-bit: 2 * power and 3 * power must not overflow for n near 2^31
+  if (mistake("NearestPowerOfTwoAlwaysUp")) {  // the next power of two, never the one below
+    while (power < n) power *= 2;
+    return static_cast<int>(power);
+  }
   while (power * 2 <= n) power *= 2;
   return static_cast<int>(2LL * n >= 3 * power ? power * 2 : power);
 }
@@ -240,7 +247,7 @@ Vec2 sphereMapping(const Vec3& p) {
 
 Color4 textureEnvironment(EnvMode mode, const Color4& f, const Color4& c) {
   switch (mode) {
-    case EnvMode::Modulate: return f * c;
+    case EnvMode::Modulate: return mistake("ModulateIgnoresFragment") ? c : f * c;
     case EnvMode::Replace: return c;
     case EnvMode::Decal: return {Vec3(f) * (1 - c.a) + Vec3(c) * c.a, f.a};
   }

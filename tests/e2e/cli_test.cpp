@@ -99,6 +99,10 @@ TEST(Cli, ListSplitsWhatEachSceneTestsFromWhatItAlsoCalls) {
       EXPECT_NE(std::find(calls.begin(), calls.end(), t), calls.end())
           << s["id"] << " says it tests " << t << ", but its reference never calls it: " << calls;
     EXPECT_EQ(s["tests"].size() + s["also_calls"].size(), calls.size()) << s["id"];
+    // An exercise builds on the earlier ones only (the mistake tests rely on it).
+    for (const auto& c : calls)
+      EXPECT_LE(std::stoi(c.get<std::string>().substr(2)), std::stoi(s["exercise"].get<std::string>()))
+          << s["id"] << " calls " << c << ", a later exercise's function";
     with_also_calls += !s["also_calls"].empty();
   }
   EXPECT_GT(with_also_calls, 10) << "lit scenes also call shade()'s helpers";

@@ -22,15 +22,22 @@ struct Graded {
 };
 
 Graded gradeMistake(const std::string& mistake) {
-  const fs::path json = tempDir(mistake) / "grade.json";
-  const CommandResult run = runShadelab("grade --held-out --unit-tests --impl " +
-                                        moduleFile("shadelab_mistake_" + mistake).string() + " --json " + json.string());
   // The tasks the mistake lies in: the tags its hint names, "(EX2.3)".
   const std::string hint = readJson(fs::path(SHADELAB_SOURCE_ROOT) / "solutions/mistakes.json")[mistake]["hint"];
   std::set<std::string> tasks;
-  static const std::regex tag(R"(EX\d+\.\d+)");
-  for (auto it = std::sregex_iterator(hint.begin(), hint.end(), tag); it != std::sregex_iterator(); ++it)
+  int exercise = 99;
+  static const std::regex tag(R"(EX(\d+)\.\d+)");
+  for (auto it = std::sregex_iterator(hint.begin(), hint.end(), tag); it != std::sregex_iterator(); ++it) {
     tasks.insert(it->str());
+    exercise = std::min(exercise, std::stoi((*it)[1].str()));
+  }
+  // A scene of an earlier exercise calls none of this exercise's functions
+  // (an exercise builds on the ones before it), so the bug cannot show there.
+  std::string scenes;
+  for (int e = exercise; e <= 3; ++e) scenes += " --scenes '0" + std::to_string(e) + "_*'";
+  const fs::path json = tempDir(mistake) / "grade.json";
+  const CommandResult run = runShadelab("grade --held-out --unit-tests" + scenes + " --impl " +
+                                        moduleFile("shadelab_mistake_" + mistake).string() + " --json " + json.string());
   Graded g;
   EXPECT_EQ(run.exit_code, 1) << mistake << " must fail something:\n" << run.output;
   const nlohmann::json report = readJson(json);
@@ -186,6 +193,91 @@ TEST(Mistakes, RepeatWrongForNegativeFailsOnlyCppRepeatScenes) {
   });
 }
 
+TEST(Mistakes, FloatToUnorm8NoClampFailsOnlyByteColorsAboveOne) {
+  expectFailsExactlyWhere("FloatToUnorm8NoClamp", [](const shadelab::Scene& s) {
+    return any(s, [](const auto& o) {
+      return o.draw == shadelab::GlDraw::ColoredMesh3ub &&
+             std::any_of(o.mesh.colors.begin(), o.mesh.colors.end(),
+                         [](const auto& c) { return c.r > 1 || c.g > 1 || c.b > 1; });
+    });
+  });
+}
+
+TEST(Mistakes, InterpolateWeightsRotatedFailsOnlyCppScenesWithVertexColors) {
+  expectFailsExactlyWhere("InterpolateWeightsRotated", [](const shadelab::Scene& s) {
+    return s.pipeline == shadelab::Pipeline::Phong && any(s, [](const auto& o) {
+             return o.vertex_colors != shadelab::VertexColors::Uniform;
+           });
+  });
+}
+
+TEST(Mistakes, LambertNotClampedFailsOnlyCppLitScenes) { expectFailsExactlyWhere("LambertNotClamped", shadesInCpp); }
+
+TEST(Mistakes, SpecularMissingFailsOnlyCppSpecularScenes) {
+  expectFailsExactlyWhere("SpecularMissing", [](const shadelab::Scene& s) { return shadesInCpp(s) && hasSpecular(s); });
+}
+
+TEST(Mistakes, QuadraticAttenuationNotSquaredFailsOnlyCppQuadraticLights) {
+  expectFailsExactlyWhere("QuadraticAttenuationNotSquared", [](const shadelab::Scene& s) {
+    return shadesInCpp(s) && anyLight(s, [](const auto& l) { return positional(l) && l.quadratic_attenuation != 0; });
+  });
+}
+
+TEST(Mistakes, SpotExponentIgnoredFailsOnlyCppSpotsWithAnExponent) {
+  expectFailsExactlyWhere("SpotExponentIgnored", [](const shadelab::Scene& s) {
+    return shadesInCpp(s) && anyLight(s, [](const auto& l) { return isSpot(l) && l.spot_exponent != 0; });
+  });
+}
+
+TEST(Mistakes, FaceNormalReversedFailsOnlyLitFaceNormalScenes) {
+  expectFailsExactlyWhere("FaceNormalReversed", [](const shadelab::Scene& s) {
+    return s.lighting && any(s, [](const auto& o) { return o.normals == shadelab::NormalSource::Face; });
+  });
+}
+
+TEST(Mistakes, NormalMatrixNotTransposedFailsOnlyNonUniformScales) {
+  expectFailsExactlyWhere("NormalMatrixNotTransposed", [](const shadelab::Scene& s) {
+    return shadesInCpp(s) && any(s, [](const auto& o) { return !uniform(o.transform.scale); });
+  });
+}
+
+TEST(Mistakes, BilinearWeightsSwappedFailsOnlyCppLinearScenes) {
+  expectFailsExactlyWhere("BilinearWeightsSwapped", [](const shadelab::Scene& s) {
+    const bool cube_background = s.pipeline == shadelab::Pipeline::Phong && s.background_cube_map;
+    return cube_background || samplesInCpp(s, [](const auto& t) {
+             return t.mag == shadelab::Filter::Linear || t.min == shadelab::Filter::Linear;
+           });
+  });
+}
+
+// Mipmaps are made by the student's halveTexture on both tracks (the GL track uploads them).
+TEST(Mistakes, HalveTextureTakesOneTexelFailsOnlyMipmappedScenes) {
+  expectFailsExactlyWhere("HalveTextureTakesOneTexel", [](const shadelab::Scene& s) {
+    return any(s, [](const auto& o) { return o.texture && o.texture->mipmaps; });
+  });
+}
+
+// The level of detail also decides magnification against minification, mipmaps or not.
+TEST(Mistakes, LevelOfDetailWithoutLog2FailsOnlyCppTexturedScenes) {
+  expectFailsExactlyWhere("LevelOfDetailWithoutLog2", [](const shadelab::Scene& s) {
+    const bool cube_background = s.pipeline == shadelab::Pipeline::Phong && s.background_cube_map;
+    return cube_background || samplesInCpp(s, [](const auto&) { return true; });
+  });
+}
+
+TEST(Mistakes, NearestPowerOfTwoAlwaysUpFailsOnlyRescaledTextures) {
+  expectFailsExactlyWhere("NearestPowerOfTwoAlwaysUp", [](const shadelab::Scene& s) {
+    return any(s, [](const auto& o) { return o.texture && o.texture->rescale_to_power_of_two; });
+  });
+}
+
+TEST(Mistakes, ModulateIgnoresFragmentFailsOnlyCppModulatedTextures) {
+  expectFailsExactlyWhere("ModulateIgnoresFragment", [](const shadelab::Scene& s) {
+    return s.pipeline == shadelab::Pipeline::Phong &&
+           any(s, [](const auto& o) { return o.texture && o.texture->env == shadelab::EnvMode::Modulate; });
+  });
+}
+
 // The names the solution files test with mistake("Name"), each once.
 std::set<std::string> mistakesInSolutions() {
   std::set<std::string> names;
@@ -222,7 +314,7 @@ TEST(Mistakes, CatalogueSolutionsModulesAndTestsAgree) {
   }
   EXPECT_EQ(in_solutions, std::set<std::string>(in_json.begin(), in_json.end()))
       << "the solutions' mistake(\"Name\") tests and mistakes.json name different mistakes";
-  EXPECT_GE(in_json.size(), 10u);
+  EXPECT_GE(in_json.size(), 26u);
 
   const std::set<std::string> names(in_json.begin(), in_json.end());
   for (const auto& file : fs::directory_iterator(fs::path(SHADELAB_BUILD_DIR) / "modules")) {

@@ -130,8 +130,10 @@ bool mistakeAgreesWithLocalisation(const SceneGrade& g, bool unit_tests_ran) {
   if (!g.mistake) return true;
   const Localisation& l = g.localisation;
   if (l.fixed_by.empty() && l.failing_units.empty()) return true;  // nothing to contradict it
-  std::set<std::string> suspects(l.fixed_by.begin(), l.fixed_by.end());
-  suspects.insert(l.failing_units.begin(), l.failing_units.end());
+  // A failing unit test is the sharpest witness: then only the task to look at.
+  std::set<std::string> suspects;
+  if (!l.failing_units.empty()) suspects.insert(l.look_at);
+  else suspects.insert(l.fixed_by.begin(), l.fixed_by.end());
   if (!unit_tests_ran && !l.fixed_by.empty())  // what the replaced functions may call
     for (const std::string& task : referenceCalls(g.entry))
       if (!contains(g.functions, task)) suspects.insert(task);
