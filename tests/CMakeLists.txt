@@ -97,13 +97,16 @@ shadelab_add_implementation(hostile_color modules/hostile_color.cpp
   "${PROJECT_SOURCE_DIR}/exercises/02_lighting/lighting.cpp"
   "${PROJECT_SOURCE_DIR}/exercises/03_texture/texture.cpp")
 
-# The CLI end to end: run serially, each case renders every scene.
+# The CLI end to end: run serially, each case renders every scene. A variant
+# or the shade()-only module grades all 169 scenes, public and held-out: about
+# 80 s beside other tests on 2 cores, so more than the default 120 s limit.
 shadelab_add_test(cli_tests
   e2e/cli_test.cpp
   e2e/needs_test.cpp
   e2e/terms_test.cpp
   e2e/variants_test.cpp
   LABELS e2e
+  TIMEOUT 300
   LIBS shadelab::framework)
 # Exercise-01 functions that crash and hang the unit-test program itself.
 shadelab_add_implementation(hostile_units modules/hostile_units.cpp
@@ -261,12 +264,20 @@ if(TARGET shadelab_solutions)
 endif()
 
 # The term and mistake images and the envelopes (refs/terms, refs/mistakes,
-# refs/envelopes) agree with the solutions: hundreds of renders each, so one
-# CLI call per kind.
+# refs/envelopes) agree with the solutions: hundreds of renders each (the
+# envelopes 8 per scene), so one CLI call per kind and exercise, which ctest
+# runs side by side.
 if(TARGET shadelab_solutions)
+  file(GLOB _exercise_dirs LIST_DIRECTORIES true RELATIVE "${PROJECT_SOURCE_DIR}/exercises"
+       "${PROJECT_SOURCE_DIR}/exercises/[0-9][0-9]_*")
   foreach(kind IN ITEMS terms mistakes envelopes)
-    add_test(NAME refs.check_${kind} COMMAND shadelab refs check --only ${kind})
-    set_tests_properties(refs.check_${kind} PROPERTIES LABELS e2e TIMEOUT 600)
+    foreach(exercise IN LISTS _exercise_dirs)
+      if(IS_DIRECTORY "${PROJECT_SOURCE_DIR}/exercises/${exercise}")
+        add_test(NAME refs.check_${kind}.${exercise}
+                 COMMAND shadelab refs check --only ${kind} --scenes "${exercise}/*")
+        set_tests_properties(refs.check_${kind}.${exercise} PROPERTIES LABELS e2e TIMEOUT 900)
+      endif()
+    endforeach()
   endforeach()
 endif()
 
