@@ -168,7 +168,7 @@ shadelab_add_test(oracle_tests
   oracle/ex02_oracle_test.cpp
   oracle/ex03_oracle_test.cpp
   LABELS oracle
-  LIBS shadelab::framework)
+  LIBS shadelab::grader)
 add_dependencies(oracle_tests shadelab_exercises)
 if(TARGET shadelab_solutions)
   add_dependencies(oracle_tests shadelab_solutions)

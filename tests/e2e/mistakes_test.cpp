@@ -98,6 +98,15 @@ bool uniform(const shadelab::Vec3& k) { return k.x == k.y && k.y == k.z; }
 bool samplesInCpp(const shadelab::Scene& s, const std::function<bool(const shadelab::SamplerState&)>& f) {
   return s.pipeline == shadelab::Pipeline::Phong && any(s, [&](const auto& o) { return o.texture && f(o.texture->sampler); });
 }
+// A cube-map background, sampled (linearly) by the student's EX3.x in the per-pixel pipeline.
+bool cubeBackgroundInCpp(const shadelab::Scene& s) {
+  return s.pipeline == shadelab::Pipeline::Phong && s.background_cube_map;
+}
+bool samplesLinearlyInCpp(const shadelab::Scene& s) {
+  return cubeBackgroundInCpp(s) || samplesInCpp(s, [](const auto& t) {
+           return t.mag == shadelab::Filter::Linear || t.min == shadelab::Filter::Linear;
+         });
+}
 
 }  // namespace
 
@@ -177,12 +186,7 @@ TEST(Mistakes, NearestHalfTexelOffFailsOnlyCppNearestScenes) {
 }
 
 TEST(Mistakes, BilinearNoHalfTexelFailsOnlyCppLinearScenes) {
-  expectFailsExactlyWhere("BilinearNoHalfTexel", [](const shadelab::Scene& s) {
-    const bool cube_background = s.pipeline == shadelab::Pipeline::Phong && s.background_cube_map;
-    return cube_background || samplesInCpp(s, [](const auto& t) {
-             return t.mag == shadelab::Filter::Linear || t.min == shadelab::Filter::Linear;
-           });
-  });
+  expectFailsExactlyWhere("BilinearNoHalfTexel", samplesLinearlyInCpp);
 }
 
 TEST(Mistakes, RepeatWrongForNegativeFailsOnlyCppRepeatScenes) {
@@ -242,12 +246,7 @@ TEST(Mistakes, NormalMatrixNotTransposedFailsOnlyNonUniformScales) {
 }
 
 TEST(Mistakes, BilinearWeightsSwappedFailsOnlyCppLinearScenes) {
-  expectFailsExactlyWhere("BilinearWeightsSwapped", [](const shadelab::Scene& s) {
-    const bool cube_background = s.pipeline == shadelab::Pipeline::Phong && s.background_cube_map;
-    return cube_background || samplesInCpp(s, [](const auto& t) {
-             return t.mag == shadelab::Filter::Linear || t.min == shadelab::Filter::Linear;
-           });
-  });
+  expectFailsExactlyWhere("BilinearWeightsSwapped", samplesLinearlyInCpp);
 }
 
 // Mipmaps are made by the student's halveTexture on both tracks (the GL track uploads them).
@@ -260,8 +259,7 @@ TEST(Mistakes, HalveTextureTakesOneTexelFailsOnlyMipmappedScenes) {
 // The level of detail also decides magnification against minification, mipmaps or not.
 TEST(Mistakes, LevelOfDetailWithoutLog2FailsOnlyCppTexturedScenes) {
   expectFailsExactlyWhere("LevelOfDetailWithoutLog2", [](const shadelab::Scene& s) {
-    const bool cube_background = s.pipeline == shadelab::Pipeline::Phong && s.background_cube_map;
-    return cube_background || samplesInCpp(s, [](const auto&) { return true; });
+    return cubeBackgroundInCpp(s) || samplesInCpp(s, [](const auto&) { return true; });
   });
 }
 

@@ -1,6 +1,8 @@
 // Shared by the oracle tests: load the solutions, list scenes, measure differences.
 #pragma once
 
+#include "shadelab/grader/catalogue.h"
+#include "shadelab/grader/envelope.h"
 #include "shadelab/image.h"
 #include "shadelab/implementation.h"
 #include "shadelab/scene.h"
@@ -23,16 +25,13 @@ inline const shadelab::Implementation& solutions() {
   return *impl;
 }
 
-// The scene files of one exercise (public and held-out) that `keep` accepts.
+// The scene files of one exercise (public and held-out) that `keep` accepts,
+// as the grader finds them (shadelab/grader/catalogue.h).
 inline std::vector<fs::path> scenesOf(const std::string& exercise,
                                       const std::function<bool(const shadelab::Scene&)>& keep) {
   std::vector<fs::path> files;
-  for (const char* tree : {"exercises", "solutions"}) {
-    const fs::path dir = fs::path(SHADELAB_SOURCE_ROOT) / tree / exercise / "scenes";
-    if (!fs::is_directory(dir)) continue;
-    for (const auto& f : fs::directory_iterator(dir))
-      if (f.path().extension() == ".json" && keep(shadelab::loadScene(f.path()))) files.push_back(f.path());
-  }
+  for (const auto& e : shadelab::grader::discoverScenes(SHADELAB_SOURCE_ROOT, /*include_held_out=*/true))
+    if (e.exercise == exercise && keep(shadelab::loadScene(e.file))) files.push_back(e.file);
   std::sort(files.begin(), files.end());
   return files;
 }
@@ -53,8 +52,9 @@ struct Difference {
 // move by a few ulps. Where a scene is stiff, Mesa, which rounds otherwise,
 // may land anywhere in it.
 inline shadelab::Image envelopeOf(const fs::path& scene_file) {
-  const fs::path file = scene_file.parent_path().parent_path() / "refs" / "envelopes" / scene_file.filename().replace_extension(".png");
-  return fs::exists(file) ? shadelab::readImage(file) : shadelab::Image();
+  for (const auto& e : shadelab::grader::discoverScenes(SHADELAB_SOURCE_ROOT, /*include_held_out=*/true))
+    if (e.file == scene_file) return shadelab::grader::loadEnvelope(e);
+  return shadelab::Image();
 }
 
 // The largest channel difference beyond the envelope's slack (none: exact).

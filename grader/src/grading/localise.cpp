@@ -21,10 +21,26 @@ bool contains(const std::vector<std::string>& list, const std::string& item) {
   return std::find(list.begin(), list.end(), item) != list.end();
 }
 
+// Each failing scene's reference and envelope, read once for all its renders.
+class Expected {
+ public:
+  explicit Expected(const std::vector<SceneGrade>& grades) : grades_(grades) {}
+  const std::pair<Image, Image>& of(std::size_t i) {
+    auto it = loaded_.find(i);
+    if (it == loaded_.end())
+      it = loaded_.emplace(i, std::pair(readImage(grades_[i].entry.reference), loadEnvelope(grades_[i].entry))).first;
+    return it->second;
+  }
+
+ private:
+  const std::vector<SceneGrade>& grades_;
+  std::map<std::size_t, std::pair<Image, Image>> loaded_;
+};
+
 // Renders `indices` (failing scenes) with `replaced` from the reference and
 // records `replaced` in each scene it makes pass. Only pass or fail is kept:
 // the render's image and message are the student's code's to shape.
-int tryReplacement(std::vector<SceneGrade>& grades, const std::vector<Scene>& scenes,
+int tryReplacement(std::vector<SceneGrade>& grades, const std::vector<Scene>& scenes, Expected& expected,
                    const std::vector<std::size_t>& indices, const std::vector<std::string>& replaced,
                    const GradeOptions& options) {
   if (indices.empty()) return 0;
@@ -37,8 +53,8 @@ int tryReplacement(std::vector<SceneGrade>& grades, const std::vector<Scene>& sc
   for (std::size_t k = 0; k < indices.size(); ++k) {
     SceneGrade& g = grades[indices[k]];
     if (results[k].outcome != Outcome::Rendered) continue;
-    const Comparison c =
-        compareImages(results[k].render.image, readImage(g.entry.reference), g.tolerance, loadEnvelope(g.entry));
+    const auto& [reference, envelope] = expected.of(indices[k]);
+    const Comparison c = compareImages(results[k].render.image, reference, g.tolerance, envelope);
     if (c.passed)
       for (const auto& f : replaced) g.localisation.fixed_by.push_back(f);
   }
@@ -48,6 +64,7 @@ int tryReplacement(std::vector<SceneGrade>& grades, const std::vector<Scene>& sc
 int substitute(std::vector<SceneGrade>& grades, const std::vector<Scene>& scenes,
                const std::vector<std::size_t>& failing, const GradeOptions& options) {
   int renders = 0;
+  Expected expected(grades);
   // A scene that called one function only: replacing it replaces all the
   // student code the scene runs, so the answer is known without a render.
   for (std::size_t i : failing)
@@ -57,7 +74,7 @@ int substitute(std::vector<SceneGrade>& grades, const std::vector<Scene>& scenes
     std::vector<std::size_t> calling;
     for (std::size_t i : failing)
       if (grades[i].functions.size() > 1 && contains(grades[i].functions, f)) calling.push_back(i);
-    renders += tryReplacement(grades, scenes, calling, {f}, options);
+    renders += tryReplacement(grades, scenes, expected, calling, {f}, options);
   }
   // Pairs, for the scenes no single replacement fixed.
   std::map<std::pair<std::string, std::string>, std::vector<std::size_t>> pairs;
@@ -71,7 +88,7 @@ int substitute(std::vector<SceneGrade>& grades, const std::vector<Scene>& scenes
     std::vector<std::size_t> open;  // not fixed by an earlier pair
     for (std::size_t i : indices)
       if (grades[i].localisation.fixed_by.empty()) open.push_back(i);
-    renders += tryReplacement(grades, scenes, open, {pair.first, pair.second}, options);
+    renders += tryReplacement(grades, scenes, expected, open, {pair.first, pair.second}, options);
   }
   for (std::size_t i : failing) grades[i].localisation.substitution_tried = true;
   return renders;

@@ -164,17 +164,16 @@ std::size_t renderEnvelopes(const Selection& s, const RefsOptions& options, cons
       jobs.push_back({&s.entries[i], s.scenes[i], s.gradings[i].tolerance, module, envelopeFile(s.entries[i]),
                       s.entries[i].id() + " [envelope " + module.stem().string() + "]", {}});
   const std::size_t per_scene = kEnvelopeVariants + code_variants.size();
-  std::map<const SceneEntry*, std::vector<Image>> variants;
-  std::map<const SceneEntry*, const Job*> last_job;
+  std::vector<std::vector<Image>> variants(s.entries.size());  // per scene, indexed as s.entries
   std::string renderer;
   std::size_t failures = renderJobs(jobs, options.workers, out, [&](const Job& job, const WorkerResult& w) {
-    variants[job.entry].push_back(w.render.image);
-    last_job[job.entry] = &job;
+    variants[static_cast<std::size_t>(job.entry - s.entries.data())].push_back(w.render.image);
     renderer = stamp(w.render.gl);
     return true;
   });
-  for (const auto& [entry, images] : variants)
-    if (images.size() == per_scene && !make(*last_job[entry], images, renderer)) ++failures;
+  // jobs[i] is scene i's first perturbed render: the job that stands for the scene.
+  for (std::size_t i = 0; i < s.entries.size(); ++i)
+    if (variants[i].size() == per_scene && !make(jobs[i * kEnvelopeVariants], variants[i], renderer)) ++failures;
   return failures;
 }
 
