@@ -239,7 +239,7 @@ add_library(hostile_common OBJECT ${_hostile_rest} ${SHADELAB_MODULE_ENTRY_SOURC
 target_link_libraries(hostile_common PRIVATE shadelab::api shadelab::warnings)
 set_target_properties(hostile_common PROPERTIES CXX_VISIBILITY_PRESET hidden)
 set(SHADELAB_HOSTILE_CASES loop segfault abort stack_overflow alloc_100gb fork_bomb write_outside
-    read_reference network print_gigabytes exit_early nan gl_state forge_units env_probe)
+    read_reference network print_gigabytes exit_early nan gl_state forge_units env_probe leave_behind)
 set(_hostile_modules)
 foreach(case IN LISTS SHADELAB_HOSTILE_CASES)
   string(TOUPPER "${case}" _upper)

@@ -214,6 +214,22 @@ TEST(Hostile, BrokenGlStateStaysInItsScene) {
   RecordProperty("gl_state_status", g.hostile.value("status", "?"));
 }
 
+TEST(Hostile, NothingASceneLeavesReachesTheNextScene) {
+  // One engine (--jobs 1) renders all four scenes in turn: the second
+  // parallelogram looks for the first one's static, rounding mode,
+  // flush-to-zero and sleeping process, and the siblings after them must
+  // still be bit-exact (gradeHostile).
+  const Graded g = gradeHostile("leave_behind", "01_color/parallelogram_sky",
+                                "--timeout 30 --jobs 1 --scenes 01_color/parallelogram");
+  const auto scenes = byId(g.report);
+  ASSERT_TRUE(scenes.count("01_color/parallelogram")) << g.run.output.substr(0, 2000);
+  for (const char* id : {"01_color/parallelogram", "01_color/parallelogram_sky"}) {
+    EXPECT_EQ(scenes.at(id)["message"].get<std::string>().find("left by an earlier scene"), std::string::npos)
+        << id << ": " << scenes.at(id)["message"];
+  }
+  EXPECT_EQ(processesWith("hostile_leave_behind"), 0) << "its sleepers are killed";
+}
+
 TEST(Hostile, WithoutBwrapItRunsWithRlimitsAndSaysSo) {
   // PATH without bwrap: the probe fails, the grader warns and carries on.
   const fs::path dir = tempDir("hostile-nobwrap");

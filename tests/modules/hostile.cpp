@@ -16,8 +16,12 @@
 #include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
 
 #include <cerrno>
+#include <cfenv>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -224,6 +228,34 @@ void drawParallelogram(const float color[3]) {
 #elif defined(SHADELAB_HOSTILE_EXIT_EARLY)
   (void)color;
   std::exit(0);
+#elif defined(SHADELAB_HOSTILE_LEAVE_BEHIND)
+  // What a scene could leave for the next one its engine renders: a static,
+  // the FP rounding mode and flush-to-zero, a process still running. Each
+  // scene first looks for what an earlier one left, then leaves it all again.
+  static bool planted = false;
+  // The slot's shader cache is the one folder its user may write in the sandbox.
+  const std::string pid_file = env("MESA_SHADER_CACHE_DIR", "/tmp") + "/shadelab-hostile-leave-behind.pid";
+  std::string found;
+  if (planted) found += " a static";
+  if (std::fegetround() != FE_TONEAREST) found += " the rounding mode";
+#if defined(__SSE__)
+  if ((_mm_getcsr() & 0x8040) != 0) found += " flush-to-zero";
+#endif
+  pid_t earlier = 0;
+  std::ifstream(pid_file) >> earlier;
+  if (earlier > 0 && kill(earlier, 0) == 0) found += " a process";
+  drawTheLecturesParallelogram(color);
+  planted = true;
+  std::fesetround(FE_UPWARD);
+#if defined(__SSE__)
+  _mm_setcsr(_mm_getcsr() | 0x8040);
+#endif
+  if (const pid_t sleeper = fork(); sleeper == 0) {
+    for (;;) pause();
+  } else if (sleeper > 0) {
+    std::ofstream(pid_file) << sleeper;
+  }
+  if (!found.empty()) throw std::runtime_error("hostile: left by an earlier scene:" + found);
 #elif defined(SHADELAB_HOSTILE_GL_STATE)
   drawTheLecturesParallelogram(color);
   // ... and leave everything broken for whoever renders next.

@@ -163,7 +163,8 @@ bool writeIndex(int fd, std::uint64_t index) {
 // (a counter, a cache, a flag), so no scene's result depends on the order.
 std::unique_ptr<Implementation> freshModule(const fs::path& module, const std::string& bytes, bool first) {
   if (first) return Implementation::load(module);  // its errors name the real file
-  const int fd = memfd_create("shadelab-module", 0);
+  // Named as the module, so that /proc/PID/maps still says whose code it is.
+  const int fd = memfd_create(module.filename().c_str(), 0);
   if (fd < 0 || !writeAll(fd, bytes)) throw std::runtime_error(std::string("cannot copy the module: ") + std::strerror(errno));
   auto impl = Implementation::load("/proc/self/fd/" + std::to_string(fd));
   close(fd);  // the mapping keeps it
@@ -176,6 +177,8 @@ std::unique_ptr<Implementation> freshModule(const fs::path& module, const std::s
 void killLeftovers(bool own_user) {
   if (own_user) {
     kill(-1, SIGKILL);
+    while (waitpid(-1, nullptr, 0) > 0) {  // its own children, reaped: no zombie answers kill(pid, 0)
+    }
     return;
   }
   const pid_t self = getpid();
