@@ -31,4 +31,15 @@ void writeFileAtomically(const std::filesystem::path& file, std::string_view con
   std::filesystem::rename(temporary, file);
 }
 
+void copyFileAtomically(const std::filesystem::path& from, const std::filesystem::path& to) {
+  if (!to.parent_path().empty()) std::filesystem::create_directories(to.parent_path());
+  const auto temporary = temporarySibling(to);
+  std::error_code error;
+  if (!std::filesystem::copy_file(from, temporary, std::filesystem::copy_options::overwrite_existing, error)) {
+    std::filesystem::remove(temporary);
+    throw std::runtime_error(to.string() + ": cannot copy " + from.string() + ": " + error.message());
+  }
+  std::filesystem::rename(temporary, to);
+}
+
 }  // namespace shadelab

@@ -328,3 +328,35 @@ TEST(Cli, RefsUpdateFlagsAnIllPosedScene) {
   EXPECT_TRUE(fs::exists(root / "exercises/02_lighting/refs/envelopes/light_in_plane_phong.png")) << run.output;
   fs::remove_all(root);
 }
+
+// One engine renders a submission's scenes in turn (docs/isolation.md): the
+// order must not matter. The same module graded in two shuffled orders by one
+// engine (--jobs 1) and in the usual order by two gives the same record for
+// every scene, everything but the render times.
+TEST(Cli, ScenesGradeTheSameInAnyOrder) {
+  if (!haveSolutions()) GTEST_SKIP() << "no solutions/ (student kit)";
+  const fs::path dir = tempDir("shuffled");
+  const auto graded = [&](const std::string& name, const std::string& flags) {
+    const fs::path json = dir / (name + ".json");
+    const CommandResult run = runShadelab("grade --no-localise --impl " + moduleFile("variant_lighting").string() +
+                                          " " + flags + " --json " + json.string());
+    std::map<std::string, nlohmann::json> scenes;
+    if (!fs::exists(json)) {
+      ADD_FAILURE() << name << ": " << run.output.substr(0, 2000);
+      return scenes;
+    }
+    const nlohmann::json report = readJson(json);
+    for (auto s : report["scenes"]) {
+      s.erase("render_ms");
+      scenes[s["id"]] = s;
+    }
+    return scenes;
+  };
+  const auto usual = graded("usual", "--jobs 2");
+  ASSERT_GT(usual.size(), 100u);
+  for (const char* seed : {"1", "20261216"}) {
+    const auto shuffled = graded(std::string("seed") + seed, std::string("--jobs 1 --shuffle ") + seed);
+    ASSERT_EQ(shuffled.size(), usual.size());
+    for (const auto& [id, record] : usual) EXPECT_EQ(shuffled.at(id), record) << "seed " << seed << ": " << id;
+  }
+}

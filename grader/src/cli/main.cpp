@@ -38,11 +38,14 @@ struct Common {
   int jobs = std::max(1u, std::thread::hardware_concurrency());
   double timeout = 20;
   std::string sandbox = "auto";  // docs/isolation.md
+  std::uint64_t shuffle = 0;
 
   WorkerOptions workers(const std::string& implementation) const {
-    return {resolveImplementation(implementation, executableDir() / "modules"), jobs, timeout,
-            sandbox == "bwrap" ? Sandbox::Bwrap : sandbox == "none" ? Sandbox::None : Sandbox::Auto,
-            implementation == "solutions"};
+    WorkerOptions w{resolveImplementation(implementation, executableDir() / "modules"), jobs, timeout,
+                    sandbox == "bwrap" ? Sandbox::Bwrap : sandbox == "none" ? Sandbox::None : Sandbox::Auto,
+                    implementation == "solutions"};
+    w.shuffle_seed = shuffle;
+    return w;
   }
 };
 
@@ -225,6 +228,8 @@ int main(int argc, char** argv) {
   bool no_localise = false;
   grade_cmd->add_flag("--no-localise", no_localise,
                       "do not re-render failing scenes with the reference's functions to find the faulty one");
+  grade_cmd->add_option("--shuffle", common.shuffle,
+                        "render the scenes in an order shuffled by this seed; the results must not change");
   addImpl(grade_cmd, common);
   addRoot(grade_cmd, common);
   addWorkers(grade_cmd, common);

@@ -1,5 +1,6 @@
 #include "shadelab/grader/grade.h"
 
+#include "shadelab/atomic_file.h"
 #include "shadelab/grader/envelope.h"
 #include "shadelab/grader/localise.h"
 
@@ -56,8 +57,9 @@ void writeImages(SceneGrade& g, const Image& actual, const Image* expected, cons
   g.files["actual"] = base.string() + ".actual.png";
   writeImage(g.files["actual"], actual);
   if (expected == nullptr) return;
+  // The reference is a PNG already: copied, not decoded and encoded again.
   g.files["expected"] = base.string() + ".expected.png";
-  writeImage(g.files["expected"], *expected);
+  copyFileAtomically(g.entry.reference, g.files["expected"]);
   if (g.status == Status::Pass) return;
   g.files["difference"] = base.string() + ".difference.png";
   writeImage(g.files["difference"], differenceImage(actual, *expected));

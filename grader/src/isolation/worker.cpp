@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <iostream>
 #include <mutex>
+#include <numeric>
+#include <random>
 #include <stdexcept>
 #include <thread>
 
@@ -61,6 +63,19 @@ Isolation isolationFor(const WorkerOptions& options) {
 
 std::vector<WorkerResult> renderInWorkers(const std::vector<const Scene*>& scenes, const WorkerOptions& options) {
   if (scenes.empty()) return {};
+  if (options.shuffle_seed != 0) {
+    std::vector<std::size_t> order(scenes.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::shuffle(order.begin(), order.end(), std::mt19937_64(options.shuffle_seed));
+    std::vector<const Scene*> shuffled;
+    for (const std::size_t i : order) shuffled.push_back(scenes[i]);
+    WorkerOptions in_order = options;
+    in_order.shuffle_seed = 0;
+    auto rendered = renderInWorkers(shuffled, in_order);
+    std::vector<WorkerResult> results(scenes.size());
+    for (std::size_t k = 0; k < order.size(); ++k) results[order[k]] = std::move(rendered[k]);
+    return results;
+  }
   if (isolationFor(options) == Isolation::Bwrap) return detail::renderInSandbox(scenes, options);
   detail::ForkOptions fork_options;
   if (geteuid() == 0) fork_options.uid_base = detail::uidBaseFor(getpid());

@@ -62,6 +62,10 @@ struct WorkerOptions {
   // phongSpecular") from `donor` (the reference solutions) instead of `module`.
   std::filesystem::path donor;
   std::vector<std::string> substituted;
+  // Non-zero: the engines take the scenes in an order shuffled by this seed
+  // (results still come back in the caller's order). The results must not
+  // change: no scene depends on the scenes its engine rendered before it.
+  std::uint64_t shuffle_seed = 0;
 };
 
 // One result per scene, in the same order.
