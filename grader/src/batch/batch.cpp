@@ -21,6 +21,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <optional>
@@ -246,6 +247,13 @@ void markCompileErrors(GradeRun& run, const std::vector<detail::SourceFailure>& 
   }
 }
 
+// How many submissions grade at once for --jobs N: two on two or more jobs,
+// each with half the jobs. Measured (bench/batch, docs/performance.md): one
+// grading alone keeps about one of two cores busy (its serial phases: the
+// sandbox's start, loading scenes, unit tests), and the build of the next
+// submission fills more of the gaps.
+std::size_t gradingsAtOnce(int jobs) { return jobs >= 2 ? 2 : 1; }
+
 // Grades one built submission (or, when it did not build, the stubs in its
 // place) and writes its report and record.
 void gradeOne(const BatchOptions& o, const std::string& id, const std::string& hash, const std::string& status,
@@ -326,6 +334,38 @@ int runBatch(const BatchOptions& o, std::ostream& out) {
     writeGradebook(o.out);
     progress.done(detail::printable(s.id), "not graded: " + why);
   };
+  // Gradings run in child processes, several at once (GradingsAtOnce), while
+  // this process unpacks and builds the next submission: the compiler and the
+  // renderers overlap instead of taking turns.
+  struct InFlight {
+    pid_t pid;
+    const detail::Submission* submission;
+    fs::path work;
+  };
+  std::vector<InFlight> in_flight;
+  const auto finishOne = [&] {
+    int child = 0;
+    const pid_t pid = waitpid(-1, &child, 0);
+    const auto it = std::find_if(in_flight.begin(), in_flight.end(), [&](const InFlight& f) { return f.pid == pid; });
+    if (it == in_flight.end()) return;  // not one of ours
+    const InFlight done = *it;
+    in_flight.erase(it);
+    const detail::Submission& s = *done.submission;
+    const bool finished = WIFEXITED(child) && WEXITSTATUS(child) == 0;
+    const auto written = finished ? readRecord(recordFile(o.out, s.id)) : std::nullopt;
+    fs::remove_all(done.work);
+    if (!written) {
+      notGraded(s, "grading failed (see the batch's output); it is graded again on the next run");
+      return;
+    }
+    writeGradebook(o.out);
+    ++graded;
+    progress.done(detail::printable(s.id),
+                  written->status + ", " + number(written->points) + "/" + number(written->max_points) + " points");
+  };
+  const std::size_t at_once = gradingsAtOnce(o.workers.jobs);
+  BatchOptions per_grading = o;
+  per_grading.workers.jobs = std::max(1, o.workers.jobs / static_cast<int>(at_once));
   for (const auto& s : mine) {
     const fs::path work = fs::absolute(o.out / ".work" / s.id);
     const fs::path student = o.out / "students" / s.id;
@@ -365,6 +405,7 @@ int runBatch(const BatchOptions& o, std::ostream& out) {
     // Graded in a child process: the references it reads die with it, so the
     // next submission's workers (forked from this process) cannot find them
     // in freed memory. The record, written last, says it finished.
+    while (in_flight.size() >= at_once) finishOne();
     out.flush();
     std::fflush(nullptr);  // else the child would write the parent's buffered output again
     const pid_t pid = fork();
@@ -372,7 +413,7 @@ int runBatch(const BatchOptions& o, std::ostream& out) {
       prctl(PR_SET_PDEATHSIG, SIGKILL);  // a killed batch leaves no grading behind
       int code = 0;
       try {
-        gradeOne(o, s.id, hash, status, build, student);
+        gradeOne(per_grading, s.id, hash, status, build, student);
       } catch (const std::exception& e) {
         std::fprintf(stderr, "%s: grading failed: %s\n", detail::printable(s.id).c_str(), e.what());
         code = 1;
@@ -380,21 +421,14 @@ int runBatch(const BatchOptions& o, std::ostream& out) {
       std::fflush(nullptr);
       _exit(code);
     }
-    int child = 0;
-    const bool finished = pid > 0 && waitpid(pid, &child, 0) == pid && WIFEXITED(child) && WEXITSTATUS(child) == 0;
-    const auto written = finished ? readRecord(recordFile(o.out, s.id)) : std::nullopt;
-    if (!written) {
+    if (pid < 0) {
       fs::remove_all(work);
-      notGraded(s, "grading failed (see the batch's output); it is graded again on the next run");
+      notGraded(s, "grading failed (fork: " + std::string(std::strerror(errno)) + "); it is graded again on the next run");
       continue;
     }
-    const Record& record = *written;
-    writeGradebook(o.out);
-    fs::remove_all(work);
-    ++graded;
-    progress.done(detail::printable(s.id),
-                  record.status + ", " + number(record.points) + "/" + number(record.max_points) + " points");
+    in_flight.push_back({pid, &s, work});
   }
+  while (!in_flight.empty()) finishOne();
   std::error_code error;
   fs::remove_all(o.out / ".work", error);
   fs::remove_all(tmp, error);

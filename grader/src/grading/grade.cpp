@@ -4,9 +4,14 @@
 #include "shadelab/grader/envelope.h"
 #include "shadelab/grader/localise.h"
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <exception>
+#include <functional>
 #include <optional>
+#include <thread>
 
 namespace shadelab::grader {
 
@@ -82,6 +87,28 @@ void score(SceneGrade& g) {
     g.status = Status::Warn;
     g.message = "accepted, but your output held NaN, infinite or negative values (listed below)";
   }
+}
+
+// Runs task(0..count-1) on up to `jobs` threads; the first exception, in
+// index order, is rethrown once all have finished.
+void forEachInParallel(std::size_t count, int jobs, const std::function<void(std::size_t)>& task) {
+  std::vector<std::exception_ptr> errors(count);
+  std::atomic<std::size_t> next{0};
+  const auto work = [&] {
+    for (std::size_t i; (i = next++) < count;) {
+      try {
+        task(i);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::clamp(jobs, 1, 16) && static_cast<std::size_t>(t) < count; ++t) pool.emplace_back(work);
+  work();
+  for (auto& thread : pool) thread.join();
+  for (const auto& error : errors)
+    if (error) std::rethrow_exception(error);
 }
 
 // The student's render of each lighting term of the failing lit scenes, in one
@@ -177,12 +204,22 @@ GradeRun grade(const GradeOptions& options) {
   }
   std::vector<const Scene*> pointers;
   for (const auto& s : scenes) pointers.push_back(&s);
+  auto lap_start = start;
+  const auto lap = [&](const char* phase) {  // where a grading's time goes (docs/performance.md)
+    const auto now = std::chrono::steady_clock::now();
+    run.phase_seconds[phase] += std::chrono::duration<double>(now - lap_start).count();
+    lap_start = now;
+  };
+  lap("load scenes");
   const auto rendered = renderInWorkers(pointers, options.workers);
+  lap("render");
 
-  for (std::size_t i = 0; i < entries.size(); ++i) {
+  // Each scene's comparison and images are its own: spread over the jobs.
+  run.scenes.resize(entries.size());
+  forEachInParallel(entries.size(), options.workers.jobs, [&](std::size_t i) {
     const Scene& scene = scenes[i];
     const WorkerResult& r = rendered[i];
-    SceneGrade g;
+    SceneGrade& g = run.scenes[i];
     g.entry = entries[i];
     g.title = scene.title;
     // What this run called; a run that stopped early (not implemented, a
@@ -198,26 +235,28 @@ GradeRun grade(const GradeOptions& options) {
     g.status = statusOf(r.outcome);
     g.message = r.message;
     explainNeededStub(g);
+    if (r.outcome != Outcome::Rendered) return;
     std::optional<Image> expected;
     Image envelope;
-    if (r.outcome == Outcome::Rendered) {
-      if (!fs::exists(g.entry.reference)) {
-        g.status = Status::MissingReference;
-        g.message = "no reference image " + g.entry.reference.string() + "; run `shadelab refs update`";
-      } else {
-        expected = readImage(g.entry.reference);
-        envelope = loadEnvelope(g.entry);
-        g.comparison = compareImages(r.render.image, *expected, g.tolerance, envelope);
-        score(g);
-        if (g.status == Status::Fail) g.mistake = closestMistake(r.render.image, g.comparison, g.entry, g.tolerance);
-      }
-      if (!options.report_dir.empty()) writeImages(g, r.render.image, expected ? &*expected : nullptr, envelope, options.report_dir);
+    if (!fs::exists(g.entry.reference)) {
+      g.status = Status::MissingReference;
+      g.message = "no reference image " + g.entry.reference.string() + "; run `shadelab refs update`";
+    } else {
+      expected = readImage(g.entry.reference);
+      envelope = loadEnvelope(g.entry);
+      g.comparison = compareImages(r.render.image, *expected, g.tolerance, envelope);
+      score(g);
+      if (g.status == Status::Fail) g.mistake = closestMistake(r.render.image, g.comparison, g.entry, g.tolerance);
     }
+    if (!options.report_dir.empty()) writeImages(g, r.render.image, expected ? &*expected : nullptr, envelope, options.report_dir);
+  });
+  for (const auto& g : run.scenes) {
     run.points += g.points;
     run.max_points += g.max_points;
-    run.scenes.push_back(std::move(g));
   }
+  lap("compare and write images");
   breakDownTerms(run.scenes, scenes, options);
+  lap("term breakdown");
   if (!options.unit_tests_dir.empty()) {
     // Student code runs only in the sandboxed server; trusted code in process.
     const UnitIsolation unit_isolation = run.isolation == Isolation::Bwrap ? UnitIsolation::Bwrap
@@ -225,10 +264,11 @@ GradeRun grade(const GradeOptions& options) {
                                                                    : UnitIsolation::Rlimits;
     run.unit_groups = runUnitTests({options.unit_tests_dir, options.workers.module, options.root, unit_isolation});
     for (const auto& g : run.unit_groups) run.points += g.points, run.max_points += g.max_points;
+    lap("unit tests");
   }
-  const auto localising = std::chrono::steady_clock::now();
   run.localisation_renders = localiseFailures(run.scenes, scenes, run.unit_groups, options);
-  run.localisation_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - localising).count();
+  lap("localisation");
+  run.localisation_seconds = run.phase_seconds["localisation"];
   for (auto& g : run.scenes)  // consistent or silent (docs/mistakes.md)
     if (!mistakeAgreesWithLocalisation(g, !options.unit_tests_dir.empty())) g.mistake.reset();
   for (auto& g : run.scenes)

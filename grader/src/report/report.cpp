@@ -163,6 +163,7 @@ nlohmann::json toJson(const GradeRun& run) {
           {"isolation", toString(run.isolation)},
           {"tasks_to_fix", tasksJson(run)},
           {"localisation", {{"renders", run.localisation_renders}, {"seconds", run.localisation_seconds}}},
+          {"timings", run.phase_seconds},
           {"seconds", run.seconds}, {"all_passed", run.allPassed()}, {"held_out_included", run.held_out_included},
           {"renderer", renderer}, {"compiler", compilerDescription()}, {"scenes", scenes}};
 }
