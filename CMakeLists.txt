@@ -37,3 +37,13 @@ if(SHADELAB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# The default target builds what grading needs (the grader, the viewer, the
+# modules, the exercises' unit-test programs): a student's edit of one
+# exercise file compiles that file once and links its module. The test suites,
+# the test modules (hostile, variants) and the benchmarks build with
+# `cmake --build build --target shadelab_tests` (scripts/test does).
+include(cmake/TestTargets.cmake)
+shadelab_split_test_targets(shadelab_tests
+  DIRECTORIES tests bench
+  GRADING ex01_unit_tests ex02_unit_tests ex03_unit_tests)

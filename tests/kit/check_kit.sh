@@ -22,4 +22,5 @@ if grep -rqs "SHADELAB_MISTAKE\b" "$tmp/kit/exercises"; then
 fi
 cmake -S "$tmp/kit" -B "$tmp/kit/build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHADELAB_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$tmp/kit/build" --parallel "$(nproc)"
+cmake --build "$tmp/kit/build" --parallel "$(nproc)" --target shadelab_tests
 ctest --test-dir "$tmp/kit/build" --parallel "$(nproc)" --output-on-failure
