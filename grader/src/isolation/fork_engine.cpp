@@ -1,7 +1,8 @@
-// The fork-per-scene engine: each scene renders in a child of its own with
-// rlimits, a wall-clock timeout, its output captured in a capped file and, as
-// root, a user of its own; the parent turns how the child ended into an
-// Outcome. Runs as is for rlimits-only isolation and inside the bubblewrap
+// The render engines: one child per job slot, with rlimits, a wall-clock
+// timeout per scene, its output captured in a capped file and, as root, a user
+// of its own, renders scene after scene (a fresh module and GL context each);
+// the parent turns how each scene ended into an Outcome, and starts a fresh
+// engine after a scene that crashed, hung or failed. Runs as is for rlimits-only isolation and inside the bubblewrap
 // sandbox (sandbox.cpp) for bwrap; docs/isolation.md has the model.
 #include "isolation/fork_engine.h"
 

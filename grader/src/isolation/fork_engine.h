@@ -1,4 +1,4 @@
-// The fork-per-scene engine (internal): one child per scene with rlimits, a
+// The render engines (internal): one forked engine per job slot with rlimits, a
 // timeout and, as root, a user of its own. worker.cpp runs it directly for
 // rlimits-only isolation; sandbox.cpp runs it inside bubblewrap.
 #pragma once
@@ -23,7 +23,8 @@ struct ForkOptions {
   std::filesystem::path mesa_cache_seed;
 };
 
-// Forks one child per scene (at most options.jobs at once), each with rlimits.
+// Renders the scenes in one engine per slot (options.jobs), each engine with
+// rlimits, scene after scene; a scene that fails badly costs its engine only.
 std::vector<WorkerResult> renderForked(const std::vector<const Scene*>& scenes, const WorkerOptions& options,
                                        const ForkOptions& fork_options);
 

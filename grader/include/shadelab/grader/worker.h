@@ -1,15 +1,17 @@
 // Renders scenes in child processes, so that a student's crash, endless loop or
 // broken GL state costs only that scene. The parent never runs student code.
 //
-// Isolation (docs/isolation.md): every scene renders in its own forked child
-// with rlimits (CPU time, address space, file size, processes), a wall-clock
-// timeout, its output captured in a capped file, and, when the grader runs as
-// root, an unprivileged user id of its own. With the bubblewrap sandbox, one
-// `bwrap` per grading run sets up the namespaces (no network, a read-only file
-// system, a private /tmp, no view of solutions/, any refs/ folder, the build's
-// other modules or home folders); a fork of the grader joins them and forks
-// the per-scene children there. The trusted parent gets the images back
-// through a pipe and compares them.
+// Isolation (docs/isolation.md): each job slot has a forked render engine with
+// rlimits (CPU time, address space, file size, processes), a wall-clock
+// timeout per scene, its output captured in a capped file, and, when the
+// grader runs as root, an unprivileged user id of its own. It renders scene
+// after scene, each with a fresh copy of the module and a fresh GL context; a
+// scene that crashes or hangs costs its engine, and a fresh one goes on. With
+// the bubblewrap sandbox, one `bwrap` per grading run sets up the namespaces
+// (no network, a read-only file system, a private /tmp, no view of solutions/,
+// any refs/ folder, the build's other modules or home folders); a fork of the
+// grader joins them and forks the engines there. The trusted parent gets the
+// images back through a pipe and compares them.
 #pragma once
 
 #include "shadelab/render.h"
