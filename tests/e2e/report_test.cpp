@@ -5,7 +5,10 @@
 #include "cli_support.h"
 #include "shadelab/image.h"
 
+#include <algorithm>
+#include <cstdio>
 #include <regex>
+#include <set>
 
 using namespace e2e;
 
@@ -22,7 +25,7 @@ const Graded& gradedNoNlGate() {
   static const Graded graded = [] {
     Graded g;
     g.dir = tempDir("report") / "R";
-    g.run = runShadelab("grade --held-out --impl " + moduleFile("shadelab_mistake_NoNlGate").string() +
+    g.run = runShadelab("grade --held-out --unit-tests --impl " + moduleFile("shadelab_mistake_NoNlGate").string() +
                         " --scenes '02_lighting/rim_light*' 01_color/parallelogram 02_lighting/clay_gouraud --report " +
                         g.dir.string());
     if (fs::exists(g.dir / "results.json")) g.results = readJson(g.dir / "results.json");
@@ -91,38 +94,119 @@ TEST(Report, ResultsNameTheMistakeAndTheWrongTerm) {
   EXPECT_FALSE(g.results["renderer"]["renderer"].get<std::string>().empty());
 }
 
+namespace {
+
+// The attribute `name` of the first element that starts at `at` (or -1).
+long attribute(const std::string& xml, std::size_t at, const std::string& name) {
+  const std::size_t end = xml.find('>', at);
+  const std::size_t found = xml.find(" " + name + "=\"", at);
+  if (found == std::string::npos || found > end) return -1;
+  return std::stol(xml.substr(found + name.size() + 3));
+}
+
+}  // namespace
+
 TEST(Report, JunitCountsMatchTheResults) {
   if (!haveSolutions()) GTEST_SKIP() << "no mistake modules (student kit)";
   const Graded& g = gradedNoNlGate();
   const std::string xml = readText(g.dir / "junit.xml");
   long failing = 0;
   for (const auto& s : g.results["scenes"]) failing += s["status"] != "pass" && s["status"] != "warn";
-  EXPECT_EQ(count(xml, "<testcase "), long(g.results["scenes"].size())) << xml;
+  for (const auto& u : g.results["unit_tests"]) failing += u["status"] != "pass";
+  const long cases = long(g.results["scenes"].size() + g.results["unit_tests"].size());
+  ASSERT_GT(g.results["unit_tests"].size(), 0u) << "the unit tests are part of this report";
+  EXPECT_EQ(count(xml, "<testcase "), cases) << xml;
   EXPECT_EQ(count(xml, "<failure ") + count(xml, "<error "), failing) << xml;
+  // The root's counts add up over every suite, the unit tests' included, and
+  // each suite's over its own cases.
+  const std::size_t root = xml.find("<testsuites ");
+  ASSERT_NE(root, std::string::npos);
+  EXPECT_EQ(attribute(xml, root, "tests"), cases);
+  EXPECT_EQ(attribute(xml, root, "failures"), count(xml, "<failure "));
+  EXPECT_EQ(attribute(xml, root, "errors"), count(xml, "<error "));
+  long suite_tests = 0;
+  for (std::size_t at = xml.find("<testsuite "); at != std::string::npos; at = xml.find("<testsuite ", at + 1)) {
+    const std::size_t end = xml.find("</testsuite>", at);
+    const std::string suite = xml.substr(at, end - at);
+    ASSERT_GE(attribute(xml, at, "failures"), 0) << "every suite has its failures counted: " << suite.substr(0, 200);
+    ASSERT_GE(attribute(xml, at, "errors"), 0) << suite.substr(0, 200);
+    EXPECT_EQ(attribute(xml, at, "tests"), count(suite, "<testcase ")) << suite.substr(0, 200);
+    EXPECT_EQ(attribute(xml, at, "failures"), count(suite, "<failure ")) << suite.substr(0, 200);
+    EXPECT_EQ(attribute(xml, at, "errors"), count(suite, "<error ")) << suite.substr(0, 200);
+    suite_tests += attribute(xml, at, "tests");
+  }
+  EXPECT_EQ(suite_tests, cases);
   EXPECT_NE(xml.find("<?xml version=\"1.0\""), std::string::npos);
   EXPECT_EQ(count(xml, "<testsuite "), count(xml, "</testsuite>"));
   EXPECT_EQ(xml.find("&#"), std::string::npos) << "no numeric escapes of control characters";
 }
 
+// Gradescope's documented results.json (its autograder specification): the
+// keys it reads, their types, and the values of status and visibility.
+namespace {
+
+void expectGradescopeSchema(const nlohmann::json& gs) {
+  const std::set<std::string> top = {"score", "execution_time", "output", "output_format", "test_output_format",
+                                     "test_name_format", "visibility", "stdout_visibility", "extra_data", "tests",
+                                     "leaderboard"};
+  const std::set<std::string> test = {"score", "max_score", "status", "name", "name_format", "number", "output",
+                                      "output_format", "tags", "visibility", "extra_data"};
+  const std::set<std::string> visibilities = {"hidden", "after_due_date", "after_published", "visible"};
+  ASSERT_TRUE(gs.is_object());
+  for (const auto& [key, value] : gs.items()) EXPECT_TRUE(top.count(key)) << "unknown top-level key " << key;
+  EXPECT_TRUE(gs.contains("score") || std::all_of(gs["tests"].begin(), gs["tests"].end(),
+                                                  [](const nlohmann::json& t) { return t.contains("score"); }))
+      << "a total, or a score on every test";
+  EXPECT_TRUE(visibilities.count(gs.value("visibility", "visible")));
+  EXPECT_TRUE(visibilities.count(gs.value("stdout_visibility", "visible")));
+  ASSERT_TRUE(gs["tests"].is_array());
+  for (const auto& t : gs["tests"]) {
+    for (const auto& [key, value] : t.items()) EXPECT_TRUE(test.count(key)) << "unknown test key " << key;
+    EXPECT_TRUE(t["name"].is_string());
+    EXPECT_TRUE(t["score"].is_number() && t["max_score"].is_number()) << t;
+    EXPECT_TRUE(t["status"] == "passed" || t["status"] == "failed") << t;
+    EXPECT_TRUE(t["output"].is_string());
+    EXPECT_TRUE(visibilities.count(t.value("visibility", "visible"))) << t;
+  }
+}
+
+}  // namespace
+
 TEST(Report, GradescopeScoresAddUpAndHideHeldOutUntilPublished) {
   if (!haveSolutions()) GTEST_SKIP() << "no mistake modules (student kit)";
   const Graded& g = gradedNoNlGate();
   const nlohmann::json gs = readJson(g.dir / "gradescope.json");
-  double sum = 0;
+  expectGradescopeSchema(gs);
+  double sum = 0, visible = 0, visible_max = 0;
+  int visible_scenes = 0, visible_passed = 0;
   for (const auto& t : gs["tests"]) {
     EXPECT_LE(t["score"].get<double>(), t["max_score"].get<double>()) << t["name"];
     EXPECT_GE(t["score"].get<double>(), 0);
     EXPECT_TRUE(t["visibility"] == "visible" || t["visibility"] == "after_published") << t;
     EXPECT_FALSE(t["output"].get<std::string>().empty());
     sum += t["score"].get<double>();
+    if (t["visibility"] == "visible") {
+      visible += t["score"].get<double>();
+      visible_max += t["max_score"].get<double>();
+      if (t["name"].get<std::string>().rfind("unit tests ", 0) != 0) {
+        ++visible_scenes;
+        visible_passed += t["status"] == "passed";
+      }
+    }
   }
-  EXPECT_NEAR(gs["score"].get<double>(), sum, 1e-9);
-  EXPECT_NEAR(gs["score"].get<double>(), g.results["points"].get<double>(), 1e-9);
+  EXPECT_NEAR(sum, g.results["points"].get<double>(), 1e-9) << "Gradescope's sum of the tests is the grade";
+  EXPECT_FALSE(gs.contains("score")) << "a total would reveal the held-out points before publication";
   bool held_out = false;
   for (const auto& t : gs["tests"])
     if (t["name"].get<std::string>().find("rim_light_gate_gouraud") != std::string::npos)
       held_out = t["visibility"] == "after_published";
   EXPECT_TRUE(held_out) << "the held-out scene is hidden until grades are published";
+  // The summary students see before publication counts the visible tests only.
+  char expected[200];
+  std::snprintf(expected, sizeof expected, "%d of %d visible scenes pass; %.2f of %.2f points in the visible tests.",
+                visible_passed, visible_scenes, visible, visible_max);
+  EXPECT_EQ(gs["output"], expected);
+  EXPECT_LT(visible_max, g.results["max_points"].get<double>()) << "held-out points are in this run";
 }
 
 TEST(Report, ChromiumRunsThePageScriptAndShowsEveryCard) {
@@ -142,11 +226,12 @@ TEST(Report, ChromiumScreenshotShowsStatusColoursAndRenders) {
   ASSERT_TRUE(haveChromium()) << "chromium is missing: run scripts/setup (it installs scripts/packages.txt)";
   const Graded& g = gradedNoNlGate();
   const fs::path shot = g.dir.parent_path() / "report.png";
-  chromium("--window-size=1200,1800 --screenshot=" + shot.string() + " file://" +
+  chromium("--window-size=1200,3200 --screenshot=" + shot.string() + " file://" +
            fs::absolute(g.dir / "index.html").string());
   ASSERT_TRUE(fs::exists(shot)) << "chromium wrote no screenshot";
   const shadelab::Image image = shadelab::readImage(shot);
   EXPECT_EQ(image.width, 1200);
+  // Tall enough for the unit-test table and the first cards below it.
   // The fail badge (#cf222e), the pass badge (#1a7f37), and the lit renders: a
   // lot of near-black (the images' background) and some bright blue-white
   // light on the spheres.
@@ -179,7 +264,7 @@ TEST(Report, SolutionsReportHasEveryFileAndOnlyPassingCards) {
   EXPECT_GT(count(dom, "<article class=\"card pass"), 10);
   EXPECT_EQ(count(dom, "<article class=\"card fail"), 0);
   const nlohmann::json gs = readJson(dir / "gradescope.json");
-  double max = 0;
-  for (const auto& t : gs["tests"]) max += t["max_score"].get<double>();
-  EXPECT_EQ(gs["score"].get<double>(), max) << "full marks";
+  double max = 0, score = 0;
+  for (const auto& t : gs["tests"]) max += t["max_score"].get<double>(), score += t["score"].get<double>();
+  EXPECT_EQ(score, max) << "full marks";
 }

@@ -41,9 +41,12 @@ struct Common {
   std::uint64_t shuffle = 0;
 
   WorkerOptions workers(const std::string& implementation) const {
-    WorkerOptions w{resolveImplementation(implementation, executableDir() / "modules"), jobs, timeout,
-                    sandbox == "bwrap" ? Sandbox::Bwrap : sandbox == "none" ? Sandbox::None : Sandbox::Auto,
-                    implementation == "solutions"};
+    WorkerOptions w;
+    w.module = resolveImplementation(implementation, executableDir() / "modules");
+    w.jobs = jobs;
+    w.timeout_seconds = timeout;
+    w.sandbox = sandbox == "bwrap" ? Sandbox::Bwrap : sandbox == "none" ? Sandbox::None : Sandbox::Auto;
+    w.trusted = implementation == "solutions";
     w.shuffle_seed = shuffle;
     return w;
   }
@@ -114,7 +117,7 @@ int renderCommand(const Common& c, const std::string& scene_arg, const std::stri
 
 int gradeCommand(const Common& c, const std::vector<std::string>& patterns, const std::string& report,
                  const std::string& json, bool held_out, bool unit_tests, bool localise) {
-  GradeOptions options{c.root, c.impl, c.workers(c.impl), patterns, held_out, report, {}};
+  GradeOptions options{c.root, c.impl, c.workers(c.impl), patterns, held_out, report, {}, {}};
   if (unit_tests) options.unit_tests_dir = executableDir() / "tests";
   // Where the reference is built (not in the student kit), failing scenes are localised by substitution.
   const fs::path reference = resolveImplementation("solutions", executableDir() / "modules");

@@ -26,6 +26,9 @@ bool isError(Status s) {
          s == Status::CompileError || s == Status::MissingReference;
 }
 bool isFailure(Status s) { return s == Status::Fail || s == Status::NotImplemented; }
+// A unit-test group's status, in the same two kinds.
+bool isFailure(const UnitGroup& g) { return g.status == "fail" || g.status == "not implemented"; }
+bool isError(const UnitGroup& g) { return g.status != "pass" && !isFailure(g); }
 
 }  // namespace
 
@@ -37,9 +40,17 @@ std::string junitXml(const GradeRun& run) {
     failures += isFailure(s.status);
     errors += isError(s.status);
   }
+  int unit_failures = 0, unit_errors = 0;
+  for (const auto& g : run.unit_groups) {
+    unit_failures += isFailure(g);
+    unit_errors += isError(g);
+  }
+  failures += unit_failures;
+  errors += unit_errors;
   std::ostringstream xml;
   xml << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      << "<testsuites name=\"shadelab " << xmlEscape(run.implementation) << "\" tests=\"" << run.scenes.size()
+      << "<testsuites name=\"shadelab " << xmlEscape(run.implementation) << "\" tests=\""
+      << run.scenes.size() + run.unit_groups.size()
       << "\" failures=\"" << failures << "\" errors=\"" << errors << "\" time=\"" << seconds(run.seconds * 1000)
       << "\">\n";
   for (const auto& [exercise, scenes] : suites) {
@@ -72,13 +83,15 @@ std::string junitXml(const GradeRun& run) {
   }
   if (!run.unit_groups.empty()) {
     // One testcase per group (the unit tests' own JUnit output has the details).
-    xml << "  <testsuite name=\"unit tests\" tests=\"" << run.unit_groups.size() << "\">\n";
+    xml << "  <testsuite name=\"unit tests\" tests=\"" << run.unit_groups.size() << "\" failures=\"" << unit_failures
+        << "\" errors=\"" << unit_errors << "\">\n";
     for (const auto& g : run.unit_groups) {
       xml << "    <testcase classname=\"shadelab.unit." << xmlEscape(g.exercise) << "\" name=\"" << xmlEscape(g.name)
           << "\">\n";
+      const char* kind = isFailure(g) ? "failure" : "error";
       if (g.status != "pass")
-        xml << "      <failure type=\"" << xmlEscape(g.status) << "\" message=\"" << xmlEscape(g.message) << "\">"
-            << g.passed << " of " << g.tests << " tests pass</failure>\n";
+        xml << "      <" << kind << " type=\"" << xmlEscape(g.status) << "\" message=\"" << xmlEscape(g.message) << "\">"
+            << g.passed << " of " << g.tests << " tests pass</" << kind << ">\n";
       xml << "    </testcase>\n";
     }
     xml << "  </testsuite>\n";
