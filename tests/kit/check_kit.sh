@@ -24,3 +24,38 @@ cmake -S "$tmp/kit" -B "$tmp/kit/build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebIn
 cmake --build "$tmp/kit/build" --parallel "$(nproc)"
 cmake --build "$tmp/kit/build" --parallel "$(nproc)" --target shadelab_tests
 ctest --test-dir "$tmp/kit/build" --parallel "$(nproc)" --output-on-failure
+
+# The kit's README is the students': nothing about references or batch
+# grading, and every command it shows runs in the kit (exit 0, or 1 where
+# scenes fail: the stubs are not implemented).
+readme="$tmp/kit/README.md"
+if grep -qE "refs update|shadelab batch|mistake module" "$readme"; then
+  echo "check_kit: the kit's README speaks of references or batch grading" >&2
+  exit 1
+fi
+commands=$(awk '/^```sh$/ {inside = 1; next} /^```$/ {inside = 0} inside' "$readme" | sed 's/ *#.*$//' | grep -v '^[[:space:]]*$')
+[[ -n "$commands" ]] || { echo "check_kit: the kit's README shows no command" >&2; exit 1; }
+while IFS= read -r command; do
+  echo "check_kit: README: $command"
+  code=0
+  (cd "$tmp/kit" && bash -c "$command" >"$tmp/command.log" 2>&1) || code=$?
+  if ((code > 1)); then
+    echo "check_kit: the README's command failed (exit $code): $command" >&2
+    tail -20 "$tmp/command.log" >&2
+    exit 1
+  fi
+done <<< "$commands"
+# (mine.png stays unwritten: the stubs render nothing.)
+[[ -s "$tmp/kit/view.png" && -s "$tmp/kit/build/report/index.html" ]] || {
+  echo "check_kit: the README's commands did not write view.png and the report" >&2
+  exit 1
+}
+# A command of the instructors' README, in the kit: a clear answer, no "build it first".
+code=0
+(cd "$tmp/kit" && build/shadelab grade --impl solutions --scenes '01_*' >"$tmp/command.log" 2>&1) || code=$?
+if ((code != 2)) || ! grep -q "not part of this kit" "$tmp/command.log"; then
+  echo "check_kit: --impl solutions in the kit should say the solutions are not part of it (exit $code):" >&2
+  cat "$tmp/command.log" >&2
+  exit 1
+fi
+echo "check_kit: the kit builds, passes its tests and runs its README"

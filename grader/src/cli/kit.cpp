@@ -43,6 +43,10 @@ bool instructorOnly(const fs::path& relative) {
   return first == "solutions";
 }
 
+// The students' README (what to do, in what order, how to grade and read the
+// report) replaces the repository's, which is the instructors'.
+const fs::path kStudentReadme = "docs/kit-README.md";
+
 }  // namespace
 
 int writeKit(const fs::path& root, const fs::path& out, std::ostream& log) {
@@ -59,10 +63,13 @@ int writeKit(const fs::path& root, const fs::path& out, std::ostream& log) {
       continue;
     }
     if (!fs::is_regular_file(root / file)) continue;  // deleted but still tracked
+    if (file == kStudentReadme) continue;
     fs::create_directories((staging / file).parent_path());
-    fs::copy_file(root / file, staging / file);
+    fs::copy_file(root / file, staging / file, fs::copy_options::overwrite_existing);
     ++copied;
   }
+  if (fs::is_regular_file(root / kStudentReadme))
+    fs::copy_file(root / kStudentReadme, staging / "README.md", fs::copy_options::overwrite_existing);
   fs::rename(staging, out);
   log << "kit: " << copied << " files in " << out.string() << " (" << left_out
       << " instructor files left out: solutions/, held-out scenes and references)\n";
