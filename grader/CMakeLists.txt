@@ -26,6 +26,7 @@ add_library(shadelab_grader STATIC
   src/report/report.cpp
   src/report/junit_report.cpp
   src/report/gradescope_report.cpp
+  src/report/summary_report.cpp
   src/report/html_report.cpp
   # batch/: a class of submissions: unpack, build, grade, gradebook
   src/batch/submission.cpp
@@ -36,7 +37,8 @@ add_library(shadelab_grader STATIC
   src/batch/submission_build.cpp
   src/batch/batch.cpp
   # cli/: the student kit (main.cpp, the CLI itself, is the executable below)
-  src/cli/kit.cpp)
+  src/cli/kit.cpp
+  src/cli/classroom.cpp)
 add_library(shadelab::grader ALIAS shadelab_grader)
 target_include_directories(shadelab_grader PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include"
   PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")  # internals as "isolation/jail.h"

@@ -303,6 +303,11 @@ if(TARGET shadelab_solutions)
   set_tests_properties(kit.builds_and_passes_its_own_tests PROPERTIES LABELS kit TIMEOUT 3000 COST 100000)
 endif()
 
+# GitHub Classroom's workflow from `shadelab kit --classroom` (docs/classroom.md).
+add_test(NAME kit.classroom_workflow
+  COMMAND python3 "${CMAKE_CURRENT_SOURCE_DIR}/kit/check_classroom.py" $<TARGET_FILE:shadelab> "${PROJECT_SOURCE_DIR}")
+set_tests_properties(kit.classroom_workflow PROPERTIES LABELS kit TIMEOUT 600 SKIP_RETURN_CODE 77)
+
 # The repository stands alone: no comment or document cites notes outside it,
 # and every docs/<name>.md named in a comment or a document exists. Also in a kit.
 add_test(NAME docs.no_references_outside_the_repository

@@ -260,7 +260,13 @@ void gradeOne(const BatchOptions& o, const std::string& id, const std::string& h
               const detail::BuildResult& build, const fs::path& student) {
   // A submission that does not build is graded as the stubs, so that its
   // report lists every scene and its maximum, each with 0 points.
-  GradeOptions g{o.root, id, o.workers, o.patterns, /*include_held_out=*/true, student / "report", {}, {}};
+  GradeOptions g;
+  g.root = o.root;
+  g.implementation = id;
+  g.workers = o.workers;
+  g.patterns = o.patterns;
+  g.include_held_out = true;
+  g.report_dir = student / "report";
   g.workers.module = build.ok ? build.module : o.build_dir / "modules" / "shadelab_exercises.so";
   if (o.unit_tests) g.unit_tests_dir = o.build_dir / "tests";
   if (const fs::path reference = o.build_dir / "modules" / "shadelab_solutions.so"; build.ok && fs::exists(reference))

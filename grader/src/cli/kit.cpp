@@ -1,9 +1,13 @@
 #include "shadelab/grader/kit.h"
 
+#include "shadelab/atomic_file.h"
+#include "shadelab/grader/classroom.h"
+#include "shadelab/grader/grade.h"
 #include "isolation/process.h"
 
 #include <unistd.h>
 
+#include <map>
 #include <sstream>
 #include <vector>
 
@@ -47,9 +51,29 @@ bool instructorOnly(const fs::path& relative) {
 // report) replaces the repository's, which is the instructors'.
 const fs::path kStudentReadme = "docs/kit-README.md";
 
+// One Classroom test per exercise with the points a student can earn in the
+// kit: its public scenes and unit tests, as the stubs' grading counts them.
+std::vector<ClassroomTest> classroomTests(const KitOptions& o) {
+  GradeOptions g;
+  g.root = o.root;
+  g.implementation = "exercises";
+  g.workers.module = o.modules_dir / "shadelab_exercises.so";
+  g.workers.trusted = true;  // the repository's own stubs
+  g.unit_tests_dir = o.tests_dir;
+  const GradeRun run = grade(g);
+  std::map<std::string, double> points;
+  for (const auto& s : run.scenes) points[s.entry.exercise] += s.max_points;
+  for (const auto& u : run.unit_groups) points[u.exercise] += u.max_points;
+  std::vector<ClassroomTest> tests;
+  for (const auto& [exercise, p] : points) tests.push_back({exercise, p});
+  return tests;
+}
+
 }  // namespace
 
-int writeKit(const fs::path& root, const fs::path& out, std::ostream& log) {
+int writeKit(const KitOptions& options, std::ostream& log) {
+  const fs::path& root = options.root;
+  const fs::path& out = options.out;
   if (fs::exists(out)) {
     log << "error: " << out.string() << " already exists; give a new folder for the kit\n";
     return 2;
@@ -70,6 +94,11 @@ int writeKit(const fs::path& root, const fs::path& out, std::ostream& log) {
   }
   if (fs::is_regular_file(root / kStudentReadme))
     fs::copy_file(root / kStudentReadme, staging / "README.md", fs::copy_options::overwrite_existing);
+  if (options.classroom) {
+    const auto tests = classroomTests(options);
+    writeFileAtomically(staging / ".github/workflows/classroom.yml", classroomWorkflow(tests));
+    for (const auto& t : tests) log << "kit: Classroom test " << t.exercise << ", " << t.points << " points\n";
+  }
   fs::rename(staging, out);
   log << "kit: " << copied << " files in " << out.string() << " (" << left_out
       << " instructor files left out: solutions/, held-out scenes and references)\n";

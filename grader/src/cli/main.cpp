@@ -21,6 +21,7 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <iostream>
 #include <thread>
 
@@ -119,27 +120,56 @@ int renderCommand(const Common& c, const std::string& scene_arg, const std::stri
   return 0;
 }
 
-int gradeCommand(const Common& c, const std::vector<std::string>& patterns, const std::string& report,
-                 const std::string& json, bool held_out, bool unit_tests, bool localise) {
-  GradeOptions options{c.root, c.impl, c.workers(c.impl), patterns, held_out, report, {}, {}};
-  if (unit_tests) options.unit_tests_dir = executableDir() / "tests";
+// What `shadelab grade` was asked for, beside the common options.
+struct GradeRequest {
+  std::vector<std::string> patterns;
+  std::string exercise;  // --exercise: its scenes and only its unit tests
+  std::string report, json, summary;
+  bool held_out = false, unit_tests = false, localise = true;
+  bool full_marks = false;  // exit 0 only at full marks (GitHub Classroom's tests)
+};
+
+int gradeCommand(const Common& c, GradeRequest request) {
+  if (!request.exercise.empty()) {
+    if (!fs::is_directory(fs::path(c.root) / "exercises" / request.exercise)) {
+      std::cerr << "error: no exercise '" << request.exercise << "' in " << c.root
+                << "/exercises; `shadelab list` shows them (e.g. 01_color)\n";
+      return 2;
+    }
+    request.patterns.push_back(request.exercise + "/*");
+  }
+  GradeOptions options;
+  options.root = c.root;
+  options.implementation = c.impl;
+  options.workers = c.workers(c.impl);
+  options.patterns = request.patterns;
+  options.include_held_out = request.held_out;
+  options.report_dir = request.report;
+  if (request.unit_tests) options.unit_tests_dir = executableDir() / "tests";
+  if (!request.exercise.empty()) options.unit_exercises = {request.exercise};
   // Where the reference is built (not in the student kit), failing scenes are localised by substitution.
   const fs::path reference = resolveImplementation("solutions", executableDir() / "modules");
-  if (localise && c.impl != "solutions" && fs::exists(reference)) options.reference_module = reference;
+  if (request.localise && c.impl != "solutions" && fs::exists(reference)) options.reference_module = reference;
   const GradeRun run = grade(options);
   if (run.scenes.empty()) {
     std::cerr << "no scene matches";
-    for (const auto& p : patterns) std::cerr << " '" << p << "'";
+    for (const auto& p : request.patterns) std::cerr << " '" << p << "'";
     std::cerr << "; `shadelab list` shows them\n";
     return 2;
   }
   printTable(run, std::cout);
-  if (!report.empty()) {
-    writeReportFolder(run, report);
-    std::cout << "report: " << (fs::path(report) / "index.html").string() << " (and results.json, junit.xml, "
-              << "gradescope.json)\n";
+  if (!request.report.empty()) {
+    writeReportFolder(run, request.report);
+    std::cout << "report: " << (fs::path(request.report) / "index.html").string()
+              << " (and results.json, junit.xml, gradescope.json)\n";
   }
-  if (!json.empty()) writeJsonReport(run, json);
+  if (!request.json.empty()) writeJsonReport(run, request.json);
+  if (!request.summary.empty()) {  // appended: $GITHUB_STEP_SUMMARY gathers every step's
+    std::ofstream out(request.summary, std::ios::app);
+    out << markdownSummary(run) << "\n";
+    if (!out) throw std::runtime_error(request.summary + ": cannot append the summary");
+  }
+  if (request.full_marks) return run.points >= run.max_points - 1e-9 ? 0 : 1;
   return run.allPassed() ? 0 : 1;
 }
 
@@ -223,15 +253,21 @@ int main(int argc, char** argv) {
   addWorkers(render, common);
 
   auto* grade_cmd = app.add_subcommand("grade", "render every scene, compare with its reference, score it");
-  std::vector<std::string> patterns;
-  std::string report_dir, json_file;
-  bool held_out = false, unit_tests = false;
-  grade_cmd->add_option("--scenes", patterns, "only scenes whose id, exercise or name matches (shell patterns)");
-  grade_cmd->add_option("--report", report_dir,
+  GradeRequest grade_request;
+  grade_cmd->add_option("--scenes", grade_request.patterns,
+                        "only scenes whose id, exercise or name matches (shell patterns)");
+  grade_cmd->add_option("--exercise", grade_request.exercise,
+                        "only this exercise (e.g. 01_color): its scenes, and with --unit-tests only its unit tests");
+  grade_cmd->add_option("--report", grade_request.report,
                         "folder for index.html, results.json, junit.xml, gradescope.json and the images");
-  grade_cmd->add_option("--json", json_file, "also write the JSON record here");
-  grade_cmd->add_flag("--held-out", held_out, "include held-out scenes (instructors)");
-  grade_cmd->add_flag("--unit-tests", unit_tests, "also run the exercises' unit tests: one point per task's group");
+  grade_cmd->add_option("--json", grade_request.json, "also write the JSON record here");
+  grade_cmd->add_option("--summary", grade_request.summary,
+                        "append a Markdown summary to this file (e.g. $GITHUB_STEP_SUMMARY)");
+  grade_cmd->add_flag("--held-out", grade_request.held_out, "include held-out scenes (instructors)");
+  grade_cmd->add_flag("--unit-tests", grade_request.unit_tests,
+                      "also run the exercises' unit tests: one point per task's group");
+  grade_cmd->add_flag("--full-marks", grade_request.full_marks,
+                      "exit 0 only when every point is earned (not only when every scene is accepted)");
   bool no_localise = false;
   grade_cmd->add_flag("--no-localise", no_localise,
                       "do not re-render failing scenes with the reference's functions to find the faulty one");
@@ -278,7 +314,10 @@ int main(int argc, char** argv) {
 
   auto* kit_cmd = app.add_subcommand("kit", "write the student kit: the repository without solutions/");
   std::string kit_out;
+  bool kit_classroom = false;
   kit_cmd->add_option("out", kit_out, "a new folder")->required();
+  kit_cmd->add_flag("--classroom", kit_classroom,
+                    "also a GitHub Classroom autograding workflow: one test per exercise (docs/classroom.md)");
   addRoot(kit_cmd, common);
 
   auto* refs = app.add_subcommand("refs", "reference images, made from the solutions");
@@ -305,7 +344,10 @@ int main(int argc, char** argv) {
     requestedGlBackend();  // an unknown SHADELAB_GL is a usage error, before any work
     if (*list) return listCommand(common, list_json, list_held_out);
     if (*render) return renderCommand(common, render_scene, render_out);
-    if (*grade_cmd) return gradeCommand(common, patterns, report_dir, json_file, held_out, unit_tests, !no_localise);
+    if (*grade_cmd) {
+      grade_request.localise = !no_localise;
+      return gradeCommand(common, grade_request);
+    }
     if (*sweep_cmd) return sweepCommand(common, sweep_scene, sweep_out);
     if (*batch_merge) {
       std::vector<fs::path> shards(merge_shards.begin(), merge_shards.end());
@@ -320,7 +362,9 @@ int main(int argc, char** argv) {
                            parseShard(batch_shard), !batch_no_unit_tests, batch_patterns};
       return runBatch(options, std::cout);
     }
-    if (*kit_cmd) return writeKit(common.root, kit_out, std::cout);
+    if (*kit_cmd)
+      return writeKit({common.root, kit_out, kit_classroom, executableDir() / "modules", executableDir() / "tests"},
+                      std::cout);
     if (*compare) return compareCommand(common, compare_actual, compare_expected, compare_scene, compare_json);
     const auto kind = [&](const char* k) {
       return refs_kinds.empty() || std::find(refs_kinds.begin(), refs_kinds.end(), k) != refs_kinds.end();

@@ -262,7 +262,13 @@ GradeRun grade(const GradeOptions& options) {
     const UnitIsolation unit_isolation = run.isolation == Isolation::Bwrap ? UnitIsolation::Bwrap
                                          : options.workers.trusted ? UnitIsolation::InProcess
                                                                    : UnitIsolation::Rlimits;
-    run.unit_groups = runUnitTests({options.unit_tests_dir, options.workers.module, options.root, unit_isolation});
+    UnitTestOptions unit_options;
+    unit_options.tests_dir = options.unit_tests_dir;
+    unit_options.module = options.workers.module;
+    unit_options.root = options.root;
+    unit_options.isolation = unit_isolation;
+    unit_options.exercises = options.unit_exercises;
+    run.unit_groups = runUnitTests(unit_options);
     for (const auto& g : run.unit_groups) run.points += g.points, run.max_points += g.max_points;
     lap("unit tests");
   }

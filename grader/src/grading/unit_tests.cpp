@@ -155,6 +155,11 @@ std::vector<UnitGroup> runUnitTests(const UnitTestOptions& options) {
     if (std::regex_match(name, std::regex(R"(ex\d\d_unit_tests)"))) programs.push_back(file.path());
   }
   std::sort(programs.begin(), programs.end());
+  if (!options.exercises.empty())
+    std::erase_if(programs, [&](const fs::path& program) {
+      return std::find(options.exercises.begin(), options.exercises.end(), exerciseOf(program, options.root)) ==
+             options.exercises.end();
+    });
   if (programs.empty()) return {};
   // The programs' reports: in a folder of the grader's own (0700); the
   // server's copies: in one its user can enter (0711), listing nothing.

@@ -84,6 +84,7 @@ struct GradeOptions {
   // The reference solutions' module: failing scenes are localised by
   // substitution (localise.h). Empty: by the unit tests alone.
   std::filesystem::path reference_module;
+  std::vector<std::string> unit_exercises;  // the unit tests of only these exercises; empty: all
 };
 
 struct GradeRun {

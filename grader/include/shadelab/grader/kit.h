@@ -8,8 +8,17 @@
 
 namespace shadelab::grader {
 
-// Writes the kit to `out` (which must not exist yet), atomically: a folder
-// beside it is filled and renamed. Returns 0, or 2 with the reason on `log`.
-int writeKit(const std::filesystem::path& root, const std::filesystem::path& out, std::ostream& log);
+struct KitOptions {
+  std::filesystem::path root, out;  // the repository; the kit's folder (must not exist yet)
+  // GitHub Classroom: also .github/workflows/classroom.yml (classroom.h). Its
+  // points come from grading the stubs (every maximum, nothing earned) with
+  // the build's modules and unit-test programs.
+  bool classroom = false;
+  std::filesystem::path modules_dir, tests_dir;
+};
+
+// Writes the kit atomically: a folder beside it is filled and renamed.
+// Returns 0, or 2 with the reason on `log`.
+int writeKit(const KitOptions& options, std::ostream& log);
 
 }  // namespace shadelab::grader

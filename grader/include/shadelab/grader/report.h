@@ -24,6 +24,9 @@ void writeJsonReport(const GradeRun& run, const std::filesystem::path& file);
 
 std::string junitXml(const GradeRun& run);
 nlohmann::json gradescopeJson(const GradeRun& run);
+// Markdown for CI pages ($GITHUB_STEP_SUMMARY): points per exercise, the tasks
+// to fix first, the scenes that do not pass and why.
+std::string markdownSummary(const GradeRun& run);
 // index.html; image paths are relative to `report_dir`, where grade() wrote them.
 std::string htmlReport(const GradeRun& run, const std::filesystem::path& report_dir);
 

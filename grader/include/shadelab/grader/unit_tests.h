@@ -33,6 +33,7 @@ struct UnitTestOptions {
   UnitIsolation isolation = UnitIsolation::Bwrap;
   double timeout_seconds = 180;     // per program run
   double call_timeout_seconds = 5;  // per call through the proxy (the group then scores 0)
+  std::vector<std::string> exercises;  // only these exercises' programs ("01_color"); empty: all
 };
 
 // Every group of every exercise program found; none when none is built. The
