@@ -38,7 +38,8 @@ add_library(shadelab_grader STATIC
   src/batch/batch.cpp
   # cli/: the student kit (main.cpp, the CLI itself, is the executable below)
   src/cli/kit.cpp
-  src/cli/classroom.cpp)
+  src/cli/classroom.cpp
+  src/cli/gradescope_export.cpp)
 add_library(shadelab::grader ALIAS shadelab_grader)
 target_include_directories(shadelab_grader PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include"
   PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")  # internals as "isolation/jail.h"

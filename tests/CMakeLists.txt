@@ -308,6 +308,14 @@ add_test(NAME kit.classroom_workflow
   COMMAND python3 "${CMAKE_CURRENT_SOURCE_DIR}/kit/check_classroom.py" $<TARGET_FILE:shadelab> "${PROJECT_SOURCE_DIR}")
 set_tests_properties(kit.classroom_workflow PROPERTIES LABELS kit TIMEOUT 600 SKIP_RETURN_CODE 77)
 
+# Gradescope's autograder from `shadelab export gradescope`, in Gradescope's
+# layout (docs/gradescope.md). It grades three uploads with `batch`.
+if(TARGET shadelab_solutions)
+  add_test(NAME gradescope.autograder_in_its_layout
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/gradescope/check_gradescope.sh" $<TARGET_FILE:shadelab> "${PROJECT_SOURCE_DIR}")
+  set_tests_properties(gradescope.autograder_in_its_layout PROPERTIES LABELS e2e TIMEOUT 900 SKIP_RETURN_CODE 77)
+endif()
+
 # The repository stands alone: no comment or document cites notes outside it,
 # and every docs/<name>.md named in a comment or a document exists. Also in a kit.
 add_test(NAME docs.no_references_outside_the_repository

@@ -15,8 +15,6 @@ namespace shadelab::grader {
 
 namespace fs = std::filesystem;
 
-namespace {
-
 // What belongs to the repository: git's tracked and unignored files when it is
 // a git checkout, else every file outside build folders.
 std::vector<fs::path> repositoryFiles(const fs::path& root) {
@@ -41,6 +39,8 @@ std::vector<fs::path> repositoryFiles(const fs::path& root) {
   }
   return files;
 }
+
+namespace {
 
 bool instructorOnly(const fs::path& relative) {
   const auto first = *relative.begin();

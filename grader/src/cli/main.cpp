@@ -6,6 +6,7 @@
 #include "shadelab/grader/batch.h"
 #include "shadelab/grader/catalogue.h"
 #include "shadelab/grader/grade.h"
+#include "shadelab/grader/gradescope_export.h"
 #include "shadelab/grader/kit.h"
 #include "shadelab/grader/refs.h"
 #include "shadelab/grader/report.h"
@@ -315,6 +316,12 @@ int main(int argc, char** argv) {
   auto* kit_cmd = app.add_subcommand("kit", "write the student kit: the repository without solutions/");
   std::string kit_out;
   bool kit_classroom = false;
+  auto* export_cmd = app.add_subcommand("export", "the autograder for a course platform (docs/gradescope.md)");
+  auto* export_gradescope = export_cmd->add_subcommand("gradescope", "Gradescope's autograder zip: setup.sh, run_autograder, the repository");
+  std::string export_zip;
+  export_gradescope->add_option("zip", export_zip, "the zip to write (e.g. autograder.zip)")->required();
+  addRoot(export_gradescope, common);
+  export_cmd->require_subcommand(1);
   kit_cmd->add_option("out", kit_out, "a new folder")->required();
   kit_cmd->add_flag("--classroom", kit_classroom,
                     "also a GitHub Classroom autograding workflow: one test per exercise (docs/classroom.md)");
@@ -361,6 +368,9 @@ int main(int argc, char** argv) {
       BatchOptions options{common.root, batch_submissions, batch_out, executableDir(), common.workers("exercises"),
                            parseShard(batch_shard), !batch_no_unit_tests, batch_patterns};
       return runBatch(options, std::cout);
+    }
+    if (*export_gradescope) {
+      return exportGradescope(common.root, export_zip, std::cout);
     }
     if (*kit_cmd)
       return writeKit({common.root, kit_out, kit_classroom, executableDir() / "modules", executableDir() / "tests"},

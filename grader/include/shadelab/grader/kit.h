@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <ostream>
+#include <vector>
 
 namespace shadelab::grader {
 
@@ -16,6 +17,10 @@ struct KitOptions {
   bool classroom = false;
   std::filesystem::path modules_dir, tests_dir;
 };
+
+// The repository's files, relative: git's tracked and unignored ones in a git
+// checkout, else every file outside .git and build folders.
+std::vector<std::filesystem::path> repositoryFiles(const std::filesystem::path& root);
 
 // Writes the kit atomically: a folder beside it is filled and renamed.
 // Returns 0, or 2 with the reason on `log`.
