@@ -18,6 +18,7 @@
 #include <csignal>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -352,8 +353,16 @@ int runBatch(const BatchOptions& o, std::ostream& out) {
   const auto finishOne = [&] {
     int child = 0;
     const pid_t pid = waitpid(-1, &child, 0);
+    if (pid < 0 && errno == ECHILD) {  // reaped elsewhere: not graded, graded again next run
+      for (const auto& f : in_flight) {
+        fs::remove_all(f.work);
+        notGraded(*f.submission, "grading failed (its process was lost); it is graded again on the next run");
+      }
+      in_flight.clear();
+      return;
+    }
     const auto it = std::find_if(in_flight.begin(), in_flight.end(), [&](const InFlight& f) { return f.pid == pid; });
-    if (it == in_flight.end()) return;  // not one of ours
+    if (it == in_flight.end()) return;  // interrupted, or not one of ours
     const InFlight done = *it;
     in_flight.erase(it);
     const detail::Submission& s = *done.submission;
