@@ -308,6 +308,11 @@ add_test(NAME kit.classroom_workflow
   COMMAND python3 "${CMAKE_CURRENT_SOURCE_DIR}/kit/check_classroom.py" $<TARGET_FILE:shadelab> "${PROJECT_SOURCE_DIR}")
 set_tests_properties(kit.classroom_workflow PROPERTIES LABELS kit TIMEOUT 600 SKIP_RETURN_CODE 77)
 
+# The student container's files (docs/container.md); also in a kit.
+add_test(NAME kit.container_files
+  COMMAND python3 "${CMAKE_CURRENT_SOURCE_DIR}/kit/check_container.py" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(kit.container_files PROPERTIES LABELS kit TIMEOUT 60)
+
 # Gradescope's autograder from `shadelab export gradescope`, in Gradescope's
 # layout (docs/gradescope.md). It grades three uploads with `batch`.
 if(TARGET shadelab_solutions)
