@@ -308,6 +308,14 @@ add_test(NAME kit.classroom_workflow
   COMMAND python3 "${CMAKE_CURRENT_SOURCE_DIR}/kit/check_classroom.py" $<TARGET_FILE:shadelab> "${PROJECT_SOURCE_DIR}")
 set_tests_properties(kit.classroom_workflow PROPERTIES LABELS kit TIMEOUT 600 SKIP_RETURN_CODE 77)
 
+# Slurm for real: a single-node cluster started by the test, the repository's
+# job array over a class in 3 shards (docs/batch.md). Skipped without slurm-wlm.
+if(TARGET shadelab_solutions)
+  add_test(NAME batch.slurm_job_array
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/batch/check_slurm.sh" $<TARGET_FILE:shadelab> "${PROJECT_SOURCE_DIR}")
+  set_tests_properties(batch.slurm_job_array PROPERTIES LABELS e2e TIMEOUT 900 SKIP_RETURN_CODE 77)
+endif()
+
 # The student container's files (docs/container.md); also in a kit.
 add_test(NAME kit.container_files
   COMMAND python3 "${CMAKE_CURRENT_SOURCE_DIR}/kit/check_container.py" "${PROJECT_SOURCE_DIR}")
