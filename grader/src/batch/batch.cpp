@@ -249,10 +249,10 @@ void markCompileErrors(GradeRun& run, const std::vector<detail::SourceFailure>& 
 }
 
 // How many submissions grade at once for --jobs N: two on two or more jobs,
-// each with half the jobs. Measured (bench/batch, docs/performance.md): one
-// grading alone keeps about one of two cores busy (its serial phases: the
-// sandbox's start, loading scenes, unit tests), and the build of the next
-// submission fills more of the gaps.
+// each with half the jobs. Measured (docs/performance.md): one grading alone
+// kept about one of two cores busy (its serial phases: the sandbox's start,
+// loading scenes, unit tests; and one llvmpipe render already uses both cores
+// in its heavy parts), and the build of the next submission fills more gaps.
 std::size_t gradingsAtOnce(int jobs) { return jobs >= 2 ? 2 : 1; }
 
 // Grades one built submission (or, when it did not build, the stubs in its
@@ -341,7 +341,7 @@ int runBatch(const BatchOptions& o, std::ostream& out) {
     writeGradebook(o.out);
     progress.done(detail::printable(s.id), "not graded: " + why);
   };
-  // Gradings run in child processes, several at once (GradingsAtOnce), while
+  // Gradings run in child processes, several at once (gradingsAtOnce), while
   // this process unpacks and builds the next submission: the compiler and the
   // renderers overlap instead of taking turns.
   struct InFlight {
