@@ -2,8 +2,9 @@
 # Gradescope's autograder (docs/gradescope.md), run in Gradescope's layout:
 # `shadelab export gradescope` writes the zip; it is unpacked into
 # /autograder/source, and run_autograder runs as root with /autograder mapped
-# by bubblewrap, for three uploads: the solutions' files (full marks), the
-# stubs (0) and a hostile upload that forges results.json (contained).
+# by bubblewrap, for four uploads: the solutions' files (full marks), a zip of
+# an exercises/ folder with them (full marks), the stubs (0) and a hostile
+# upload that forges results.json (contained).
 # setup.sh is not run here (it would build everything and render every
 # reference again, ~30 min): this build of the same repository stands in for
 # its build, bound over source/shadelab after checking the zip holds exactly
@@ -66,6 +67,14 @@ grade solutions "$root/solutions/01_color/color.cpp" "$root/solutions/02_lightin
 grade stubs "$root/exercises/01_color/color.cpp" "$root/exercises/02_lighting/lighting.cpp" \
   "$root/exercises/03_texture/texture.cpp"
 grade hostile "$here/hostile_color.cpp"
+# A zip of the student's exercises/ folder, uploaded as it is.
+mkdir -p "$tmp/upload/exercises"
+for source in 01_color/color.cpp 02_lighting/lighting.cpp 03_texture/texture.cpp; do
+  mkdir -p "$tmp/upload/exercises/$(dirname "$source")"
+  cp "$root/solutions/$source" "$tmp/upload/exercises/$source"
+done
+(cd "$tmp/upload" && python3 -m zipfile -c "$tmp/exercises.zip" exercises)
+grade zipped "$tmp/exercises.zip"
 mv "$tmp/hostile.json" "$tmp/hostile-results.json"
 python3 - "$tmp" <<'PY'
 import json, os, sys
@@ -95,6 +104,9 @@ def check(name, path):
 _, score, maximum = check("solutions", os.path.join(tmp, "solutions.json"))
 assert abs(score - maximum) < 1e-9, f"the solutions score {score} of {maximum}"
 print(f"check_gradescope: the solutions' files: {score:g} of {maximum:g} points")
+_, score, maximum = check("zipped", os.path.join(tmp, "zipped.json"))
+assert abs(score - maximum) < 1e-9, f"the solutions zipped score {score} of {maximum}"
+print(f"check_gradescope: a zip of exercises/ with the solutions: {score:g} of {maximum:g} points")
 _, score, maximum = check("stubs", os.path.join(tmp, "stubs.json"))
 assert score == 0, f"the stubs score {score}"
 print(f"check_gradescope: the stubs: 0 of {maximum:g} points")
