@@ -43,12 +43,13 @@ struct Common {
   std::uint64_t shuffle = 0;
 
   WorkerOptions workers(const std::string& implementation) const {
-    // The student kit has no solutions/: say so, instead of "build it first".
-    if (implementation == "solutions" && !fs::exists(fs::path(root) / "solutions"))
-      throw std::runtime_error("the reference solutions are not part of this kit (" + root +
-                               " has no solutions/): grade your own code with --impl exercises, the default");
     WorkerOptions w;
     w.module = resolveImplementation(implementation, executableDir() / "modules");
+    // The student kit has no solutions/ and so no solutions module: say so,
+    // instead of "build it first".
+    if (implementation == "solutions" && !fs::exists(w.module) && !fs::exists(fs::path(root) / "solutions"))
+      throw std::runtime_error("the reference solutions are not part of this kit (" + root +
+                               " has no solutions/): grade your own code with --impl exercises, the default");
     w.jobs = jobs;
     w.timeout_seconds = timeout;
     w.sandbox = sandbox == "bwrap" ? Sandbox::Bwrap : sandbox == "none" ? Sandbox::None : Sandbox::Auto;
