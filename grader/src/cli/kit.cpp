@@ -48,7 +48,8 @@ bool instructorOnly(const fs::path& relative) {
 }
 
 // The students' README (what to do, in what order, how to grade and read the
-// report) replaces the repository's, which is the instructors'.
+// report) replaces the repository's, which is the instructors'; it also stays
+// where it is, so that what names it still finds it.
 const fs::path kStudentReadme = "docs/kit-README.md";
 
 // One Classroom test per exercise with the points a student can earn in the
@@ -87,7 +88,6 @@ int writeKit(const KitOptions& options, std::ostream& log) {
       continue;
     }
     if (!fs::is_regular_file(root / file)) continue;  // deleted but still tracked
-    if (file == kStudentReadme) continue;
     fs::create_directories((staging / file).parent_path());
     fs::copy_file(root / file, staging / file, fs::copy_options::overwrite_existing);
     ++copied;
