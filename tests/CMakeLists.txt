@@ -308,13 +308,19 @@ add_test(NAME kit.classroom_workflow
   COMMAND python3 "${CMAKE_CURRENT_SOURCE_DIR}/kit/check_classroom.py" $<TARGET_FILE:shadelab> "${PROJECT_SOURCE_DIR}")
 set_tests_properties(kit.classroom_workflow PROPERTIES LABELS kit TIMEOUT 600 SKIP_RETURN_CODE 77)
 
+# A shell script that grades with the solutions (the instructor's repository
+# only): check.sh SHADELAB REPOSITORY_ROOT, exit 77 when it must skip.
+function(shadelab_add_grading_script_test name script)
+  if(TARGET shadelab_solutions)
+    add_test(NAME ${name}
+      COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/${script}" $<TARGET_FILE:shadelab> "${PROJECT_SOURCE_DIR}")
+    set_tests_properties(${name} PROPERTIES LABELS e2e TIMEOUT 900 SKIP_RETURN_CODE 77)
+  endif()
+endfunction()
+
 # Slurm for real: a single-node cluster started by the test, the repository's
 # job array over a class in 3 shards (docs/batch.md). Skipped without slurm-wlm.
-if(TARGET shadelab_solutions)
-  add_test(NAME batch.slurm_job_array
-    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/batch/check_slurm.sh" $<TARGET_FILE:shadelab> "${PROJECT_SOURCE_DIR}")
-  set_tests_properties(batch.slurm_job_array PROPERTIES LABELS e2e TIMEOUT 900 SKIP_RETURN_CODE 77)
-endif()
+shadelab_add_grading_script_test(batch.slurm_job_array batch/check_slurm.sh)
 
 # The student container's files (docs/container.md); also in a kit.
 add_test(NAME kit.container_files
@@ -322,12 +328,8 @@ add_test(NAME kit.container_files
 set_tests_properties(kit.container_files PROPERTIES LABELS kit TIMEOUT 60)
 
 # Gradescope's autograder from `shadelab export gradescope`, in Gradescope's
-# layout (docs/gradescope.md). It grades three uploads with `batch`.
-if(TARGET shadelab_solutions)
-  add_test(NAME gradescope.autograder_in_its_layout
-    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/gradescope/check_gradescope.sh" $<TARGET_FILE:shadelab> "${PROJECT_SOURCE_DIR}")
-  set_tests_properties(gradescope.autograder_in_its_layout PROPERTIES LABELS e2e TIMEOUT 900 SKIP_RETURN_CODE 77)
-endif()
+# layout (docs/gradescope.md). It grades four uploads with `batch`.
+shadelab_add_grading_script_test(gradescope.autograder_in_its_layout gradescope/check_gradescope.sh)
 
 # The repository stands alone: no comment or document cites notes outside it,
 # and every docs/<name>.md named in a comment or a document exists. Also in a kit.

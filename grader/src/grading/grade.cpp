@@ -274,7 +274,6 @@ GradeRun grade(const GradeOptions& options) {
   }
   run.localisation_renders = localiseFailures(run.scenes, scenes, run.unit_groups, options);
   lap("localisation");
-  run.localisation_seconds = run.phase_seconds["localisation"];
   for (auto& g : run.scenes)  // consistent or silent (docs/mistakes.md)
     if (!mistakeAgreesWithLocalisation(g, !options.unit_tests_dir.empty())) g.mistake.reset();
   for (auto& g : run.scenes)

@@ -64,6 +64,26 @@ std::string readFile(const fs::path& file) {
   return bytes;
 }
 
+// The processes whose parent is `parent`, from /proc/PID/stat.
+std::vector<pid_t> childrenOf(pid_t parent) {
+  std::vector<pid_t> children;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator("/proc", ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.empty() || !std::all_of(name.begin(), name.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }))
+      continue;
+    std::ifstream stat(entry.path() / "stat");
+    std::string line;
+    std::getline(stat, line);
+    const auto close = line.rfind(')');
+    char state = 0;
+    int ppid = 0;
+    if (close != std::string::npos && std::sscanf(line.c_str() + close + 1, " %c %d", &state, &ppid) == 2 && ppid == parent)
+      children.push_back(std::stoi(name));
+  }
+  return children;
+}
+
 // ---- the engine: a submission's scenes, one after another ------------------
 
 int g_result_fd = -1;  // where the child writes its answer (also from the atexit hook)
@@ -182,23 +202,9 @@ void killLeftovers(bool own_user) {
     }
     return;
   }
-  const pid_t self = getpid();
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator("/proc", ec)) {
-    const std::string name = entry.path().filename().string();
-    if (name.empty() || !std::isdigit(static_cast<unsigned char>(name[0]))) continue;
-    std::ifstream stat(entry.path() / "stat");
-    std::string line;
-    std::getline(stat, line);
-    const auto close_paren = line.rfind(')');
-    int ppid = 0;
-    char state = 0;
-    if (close_paren != std::string::npos && std::sscanf(line.c_str() + close_paren + 1, " %c %d", &state, &ppid) == 2 &&
-        ppid == self) {
-      const pid_t pid = std::atoi(name.c_str());
-      kill(pid, SIGKILL);
-      waitpid(pid, nullptr, 0);
-    }
+  for (const pid_t pid : childrenOf(getpid())) {
+    kill(pid, SIGKILL);
+    waitpid(pid, nullptr, 0);
   }
 }
 
@@ -285,11 +291,7 @@ WorkerResult renderOne(const Scene& scene, const WorkerOptions& options, const E
     }
   }
 
-  std::string module_bytes;
-  {
-    std::ifstream in(options.module, std::ios::binary);
-    module_bytes.assign(std::istreambuf_iterator<char>(in), {});
-  }
+  const std::string module_bytes = readFile(options.module);
   fenv_t clean_fenv;
   fegetenv(&clean_fenv);
   std::atexit(onEarlyExit);
@@ -353,25 +355,10 @@ std::string outputTail(const fs::path& log, bool& stack_overflow, bool& out_of_m
 // for: a running scene's exit status must stay for the main loop.
 template <typename Running>
 void killOrphans(const Running& running) {
-  const pid_t self = getpid();
   for (int round = 0; round < 50; ++round) {
     std::vector<pid_t> found;
-    std::error_code ec;
-    for (const auto& entry : fs::directory_iterator("/proc", ec)) {
-      const std::string name = entry.path().filename().string();
-      if (name.empty() || !std::all_of(name.begin(), name.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }))
-        continue;
-      std::ifstream stat(entry.path() / "stat");
-      std::string line;
-      std::getline(stat, line);
-      const auto close = line.rfind(')');
-      if (close == std::string::npos) continue;
-      char state = 0;
-      int ppid = 0;
-      if (std::sscanf(line.c_str() + close + 1, " %c %d", &state, &ppid) != 2 || ppid != self) continue;
-      const pid_t pid = std::stoi(name);
+    for (const pid_t pid : childrenOf(getpid()))
       if (running.count(pid) == 0) found.push_back(pid);
-    }
     if (found.empty()) return;
     for (const pid_t pid : found) kill(pid, SIGKILL);
     for (const pid_t pid : found) waitpid(pid, nullptr, 0);
@@ -517,12 +504,15 @@ std::vector<WorkerResult> renderForked(const std::vector<const Scene*>& scenes, 
     e.command_fd = command[1];
     e.done_fd = done[0];
   };
-  // Ends an idle engine: its process group, its user's processes, its pipes.
-  auto stop = [&](int slot) {
+  // Ends an engine (`reaped`: it has been waited for already): its process
+  // group, its user's processes, its pipes, the orphans it left.
+  auto stop = [&](int slot, bool reaped = false) {
     Engine& e = engines[static_cast<std::size_t>(slot)];
     kill(-e.pid, SIGKILL);
-    kill(e.pid, SIGKILL);
-    waitpid(e.pid, nullptr, 0);
+    if (!reaped) {
+      kill(e.pid, SIGKILL);
+      waitpid(e.pid, nullptr, 0);
+    }
     close(e.command_fd);
     close(e.done_fd);
     if (drop_user) killUserProcesses(slotUser(slot));
@@ -613,14 +603,8 @@ std::vector<WorkerResult> renderForked(const std::vector<const Scene*>& scenes, 
       }
       int status = 0;
       if (waitpid(e.pid, &status, WNOHANG) == e.pid) {  // died during its scene
-        e.scene.reset();
-        kill(-e.pid, SIGKILL);
-        close(e.command_fd);
-        close(e.done_fd);
-        if (drop_user) killUserProcesses(slotUser(slot));
-        e = Engine{};
+        stop(slot, /*reaped=*/true);
         finish(slot, i, status);
-        if (!options.trusted) killOrphans(runningPids());
         continue;
       }
       if (Clock::now() > e.deadline && results[i].outcome != Outcome::TimedOut) {

@@ -162,7 +162,7 @@ nlohmann::json toJson(const GradeRun& run) {
           {"unit_tests", units},
           {"isolation", toString(run.isolation)},
           {"tasks_to_fix", tasksJson(run)},
-          {"localisation", {{"renders", run.localisation_renders}, {"seconds", run.localisation_seconds}}},
+          {"localisation", {{"renders", run.localisation_renders}, {"seconds", run.phase_seconds.count("localisation") ? run.phase_seconds.at("localisation") : 0.0}}},
           {"timings", run.phase_seconds},
           {"seconds", run.seconds}, {"all_passed", run.allPassed()}, {"held_out_included", run.held_out_included},
           {"renderer", renderer}, {"compiler", compilerDescription()}, {"scenes", scenes}};

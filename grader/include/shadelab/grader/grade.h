@@ -96,7 +96,6 @@ struct GradeRun {
   bool held_out_included = false;
   Isolation isolation = Isolation::Rlimits;  // how student code was isolated (docs/isolation.md)
   int localisation_renders = 0;              // the substitution renders it took
-  double localisation_seconds = 0;
   // Wall seconds per phase ("render", "unit tests", ...): results.json's "timings".
   std::map<std::string, double> phase_seconds;
   bool allPassed() const;
