@@ -5,10 +5,15 @@ add_library(shadelab_grader STATIC
   src/references/refs.cpp
   src/references/mistakes.cpp
   src/references/envelope.cpp
-  # compare/: scoring one image against its reference, sweeps, per-term variants
+  # compare/: scoring one image against its reference (and perceptually), per-term variants
   src/compare/compare.cpp
-  src/compare/sweep.cpp
+  src/compare/colour_difference.cpp
   src/compare/terms.cpp
+  # sweep/: error against render time over the parameters that trade one for the other
+  src/sweep/parameters.cpp
+  src/sweep/sweep.cpp
+  src/sweep/sweep_output.cpp
+  src/sweep/sweep_page.cpp
   # isolation/: running student code (forked scene workers, bubblewrap, the jail)
   src/isolation/process.cpp
   src/isolation/jail.cpp
@@ -28,6 +33,7 @@ add_library(shadelab_grader STATIC
   src/report/gradescope_report.cpp
   src/report/summary_report.cpp
   src/report/html_report.cpp
+  src/report/chart_library.cpp
   # batch/: a class of submissions: unpack, build, grade, gradebook
   src/batch/submission.cpp
   src/batch/unpack.cpp

@@ -190,6 +190,7 @@ set_tests_properties(gl_backend.unknown_is_a_usage_error PROPERTIES
 # The grader's comparison model and reports, in process.
 shadelab_add_test(grader_tests
   grader/compare_test.cpp
+  grader/colour_difference_test.cpp
   grader/envelope_test.cpp
   LABELS grader
   LIBS shadelab::grader)
@@ -223,6 +224,13 @@ if(TARGET shadelab_solutions)
     LABELS e2e
     LIBS shadelab::framework)
   add_dependencies(report_tests shadelab shadelab_mistakes)
+  # Error against render time on a colour, a lighting and a texture scene (docs/error-vs-time.md).
+  shadelab_add_test(sweep_tests
+    e2e/sweep_test.cpp
+    LABELS e2e
+    TIMEOUT 300
+    LIBS shadelab::framework)
+  add_dependencies(sweep_tests shadelab)
 endif()
 
 # The hostile corpus (docs/isolation.md): one module per attack, built from

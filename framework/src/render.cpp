@@ -5,14 +5,24 @@
 
 #include <chrono>
 #include <cmath>
+#include <ctime>
 
 namespace shadelab {
+
+namespace {
+double processCpuMilliseconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
+}
+}  // namespace
 
 RenderResult renderScene(const Scene& scene, const Implementation& impl) {
   auto context = createHeadlessContext();
   RenderResult result;
   result.gl = context->info();
   const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = processCpuMilliseconds();
   switch (scene.pipeline) {
     case Pipeline::Gl:
       result.image = detail::renderGlPipeline(context->gl(), scene, impl, result.gl_errors);
@@ -27,6 +37,7 @@ RenderResult renderScene(const Scene& scene, const Implementation& impl) {
       break;
   }
   result.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  result.cpu_milliseconds = processCpuMilliseconds() - cpu_start;
   return result;
 }
 

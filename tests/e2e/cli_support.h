@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -49,5 +50,22 @@ inline nlohmann::json readJson(const fs::path& file) {
 inline fs::path moduleFile(const std::string& name) { return fs::path(SHADELAB_BUILD_DIR) / "modules" / (name + ".so"); }
 
 inline bool haveSolutions() { return fs::exists(moduleFile("shadelab_solutions")); }
+
+// Runs Chromium headless (scripts/packages.txt) on a local file; returns its stdout.
+inline std::string chromium(const std::string& arguments) {
+  const std::string command =
+      "timeout 90 chromium --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --no-first-run "
+      "--disable-background-networking --disable-component-update --disable-sync --hide-scrollbars " +
+      arguments + " 2>/dev/null";
+  std::string out;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return out;
+  std::array<char, 4096> buffer;
+  while (std::size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) out.append(buffer.data(), n);
+  pclose(pipe);
+  return out;
+}
+
+inline bool haveChromium() { return std::system("command -v chromium >/dev/null 2>&1") == 0; }
 
 }  // namespace e2e

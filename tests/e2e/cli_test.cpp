@@ -226,34 +226,6 @@ TEST(Cli, CompareScoresBlankAndConstantZeroAndAOnePixelShiftFull) {
   }
 }
 
-// Error falls as time rises: more sphere stacks cost time and remove error,
-// and the slowest configurations beat the fastest by a wide margin. The
-// assertions use the error (deterministic); time only orders the table.
-TEST(Cli, SweepOfTheCoarseSphereShowsErrorFallingAsTimeRises) {
-  if (!haveSolutions()) GTEST_SKIP() << "no solutions/ (student kit)";
-  const fs::path dir = tempDir("sweep");
-  const CommandResult run = runShadelab("sweep 02_lighting/coarse_highlight_gouraud --impl solutions --out " + dir.string());
-  ASSERT_EQ(run.exit_code, 0) << run.output;
-  EXPECT_NE(run.output.find("gouraud 4x8 ss1"), std::string::npos) << run.output;
-  const nlohmann::json sweep = readJson(dir / "sweep.json");
-  std::map<std::string, double> rmse;
-  long front = 0;
-  for (const auto& p : sweep["points"]) {
-    rmse[p["pipeline"].get<std::string>() + std::to_string(p["stacks"].get<int>()) + "ss" +
-         std::to_string(p["supersampling"].get<int>())] = p["rmse"];
-    front += p["best_so_far"].get<bool>();
-  }
-  ASSERT_EQ(rmse.size(), 30u) << run.output;
-  for (const char* pipeline : {"gouraud", "phong"})
-    for (int stacks : {4, 8, 16, 32})
-      EXPECT_GT(rmse[pipeline + std::to_string(stacks) + "ss1"], rmse[pipeline + std::to_string(stacks * 2) + "ss1"])
-          << pipeline << ": " << stacks << " stacks vs " << stacks * 2 << "\n" << run.output;
-  EXPECT_LT(rmse["phong64ss4"] * 20, rmse["gouraud4ss1"]) << run.output;
-  EXPECT_GE(front, 3) << "the table shows a front of ever smaller error\n" << run.output;
-  EXPECT_TRUE(fs::exists(dir / "sweep.svg"));
-  EXPECT_TRUE(fs::exists(dir / "sweep.csv"));
-}
-
 // One point per task's unit-test group: the solutions earn all, the stubs none
 // (each group "not implemented"), and a function that crashes or hangs the
 // test program loses only its own group.

@@ -45,23 +45,6 @@ long count(const std::string& text, const std::string& what) {
   return n;
 }
 
-// Runs Chromium headless on a local file; returns its stdout.
-std::string chromium(const std::string& arguments) {
-  const std::string command =
-      "timeout 90 chromium --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --no-first-run "
-      "--disable-background-networking --disable-component-update --disable-sync --hide-scrollbars " +
-      arguments + " 2>/dev/null";
-  std::string out;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return out;
-  char buffer[4096];
-  while (std::size_t n = fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
-  pclose(pipe);
-  return out;
-}
-
-bool haveChromium() { return std::system("command -v chromium >/dev/null 2>&1") == 0; }
-
 }  // namespace
 
 TEST(Report, FolderHoldsEveryFormat) {

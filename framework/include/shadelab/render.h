@@ -24,6 +24,7 @@ struct NumericIssues {
 struct RenderResult {
   Image image;                          // 8-bit values as floats k/255, row 0 at the top
   double milliseconds = 0;              // drawing + shading + read-back, without context creation
+  double cpu_milliseconds = 0;          // CPU time of the whole process (llvmpipe's threads too) over the same span
   GlInfo gl;                            // the context that rendered it
   std::vector<std::string> gl_errors;   // glGetError codes left by the student's GL calls
   NumericIssues numeric;

@@ -5,6 +5,7 @@
 #include "shadelab/atomic_file.h"
 #include "shadelab/grader/batch.h"
 #include "shadelab/grader/catalogue.h"
+#include "shadelab/grader/envelope.h"
 #include "shadelab/grader/grade.h"
 #include "shadelab/grader/gradescope_export.h"
 #include "shadelab/grader/kit.h"
@@ -210,15 +211,47 @@ int compareCommand(const Common& c, const std::string& actual_file, const std::s
   return r.passed ? 0 : 1;
 }
 
-int sweepCommand(const Common& c, const std::string& scene_arg, const std::string& out_dir) {
-  const Scene scene = loadScene(findScene(c, scene_arg));
+struct SweepRequest {
+  std::string scene, out;
+  std::vector<std::string> params;  // NAME=V1,V2,...
+  int repeats = 5;
+  std::uint64_t seed = 1;
+};
+
+SweepParameter parseSweepParameter(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw std::invalid_argument("--param " + text + ": write NAME=V1,V2,... (e.g. --param supersampling=1,2,4)");
+  SweepParameter p{text.substr(0, eq), {}};
+  std::string rest = text.substr(eq + 1);
+  for (std::size_t at = 0; at <= rest.size();) {
+    const auto comma = std::min(rest.find(',', at), rest.size());
+    if (comma > at) p.values.push_back(rest.substr(at, comma - at));
+    at = comma + 1;
+  }
+  return p;
+}
+
+int sweepCommand(const Common& c, const SweepRequest& request) {
+  const fs::path file = findScene(c, request.scene);
+  const Scene scene = loadScene(file);
   SweepOptions options;
   options.workers = c.workers(c.impl);
+  options.repeats = request.repeats;
+  options.seed = request.seed;
+  options.tolerance = sceneGrading(scene).tolerance;
+  for (const auto& text : request.params) options.parameters.push_back(parseSweepParameter(text));
+  for (const auto& e : discoverScenes(c.root, true))
+    if (fs::weakly_canonical(e.file) == fs::weakly_canonical(file) && fs::exists(e.reference)) {
+      options.reference = readImage(e.reference);
+      options.envelope = loadEnvelope(e);
+    }
   const SweepResult result = sweep(scene, options);
   printSweep(result, std::cout);
-  if (!out_dir.empty()) {
-    writeSweep(result, out_dir);
-    std::cout << "wrote " << (fs::path(out_dir) / "sweep.svg").string() << ", sweep.csv and sweep.json\n";
+  if (!request.out.empty()) {
+    writeSweep(result, request.out);
+    std::cout << "wrote " << (fs::path(request.out) / "index.html").string()
+              << " (the chart and the table), sweep.csv and sweep.json\n";
   }
   return 0;
 }
@@ -287,10 +320,20 @@ int main(int argc, char** argv) {
   compare->add_option("--json", compare_json, "also write the result as JSON");
   addRoot(compare, common);
 
-  auto* sweep_cmd = app.add_subcommand("sweep", "error against render time over tessellation, pipeline and supersampling");
-  std::string sweep_scene, sweep_out;
-  sweep_cmd->add_option("scene", sweep_scene, "a lit scene with a sphere, file or id")->required();
-  sweep_cmd->add_option("--out", sweep_out, "folder for sweep.csv, sweep.json and sweep.svg (the chart)");
+  auto* sweep_cmd = app.add_subcommand(
+      "sweep", "error against render time over the parameters that trade one for the other (docs/error-vs-time.md)");
+  SweepRequest sweep_request;
+  sweep_cmd->add_option("scene", sweep_request.scene, "any scene, file or id")->required();
+  sweep_cmd->add_option("--param", sweep_request.params,
+                        "NAME=V1,V2,...: sweep these values (one value holds it there); repeatable")
+      ->type_name("NAME=VALUES");
+  sweep_cmd->add_option("--repeats", sweep_request.repeats, "renders per configuration, in interleaved rounds")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  sweep_cmd->add_option("--seed", sweep_request.seed, "the order of the configurations within each round")
+      ->capture_default_str();
+  sweep_cmd->add_option("--out", sweep_request.out,
+                        "folder for index.html (chart and table), sweep.csv and sweep.json");
+  sweep_cmd->footer("Parameters:\n" + describeSweepParameters());
   addImpl(sweep_cmd, common);
   addRoot(sweep_cmd, common);
   addWorkers(sweep_cmd, common);
@@ -356,7 +399,7 @@ int main(int argc, char** argv) {
       grade_request.localise = !no_localise;
       return gradeCommand(common, grade_request);
     }
-    if (*sweep_cmd) return sweepCommand(common, sweep_scene, sweep_out);
+    if (*sweep_cmd) return sweepCommand(common, sweep_request);
     if (*batch_merge) {
       std::vector<fs::path> shards(merge_shards.begin(), merge_shards.end());
       return mergeBatches(shards, merge_out, std::cout);

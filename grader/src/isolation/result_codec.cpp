@@ -53,6 +53,7 @@ void encode(Writer& w, const WorkerResult& r) {
   w.pod(static_cast<int>(r.outcome));
   w.str(r.message);
   w.pod(r.render.milliseconds);
+  w.pod(r.render.cpu_milliseconds);
   w.str(r.render.gl.backend); w.str(r.render.gl.version); w.str(r.render.gl.renderer); w.str(r.render.gl.vendor);
   w.pod<std::uint64_t>(r.render.gl_errors.size());
   for (const auto& e : r.render.gl_errors) w.str(e);
@@ -70,6 +71,7 @@ WorkerResult decode(Reader& in) {
   r.outcome = static_cast<Outcome>(outcome);
   r.message = in.str();
   r.render.milliseconds = in.pod<double>();
+  r.render.cpu_milliseconds = in.pod<double>();
   r.render.gl.backend = in.str(); r.render.gl.version = in.str(); r.render.gl.renderer = in.str(); r.render.gl.vendor = in.str();
   const auto errors = in.pod<std::uint64_t>();
   if (errors > 4096) throw std::runtime_error("corrupt worker result");
