@@ -5,6 +5,7 @@ add_library(shadelab_grader STATIC
   src/references/refs.cpp
   src/references/mistakes.cpp
   src/references/envelope.cpp
+  src/references/reference_timings.cpp
   # compare/: scoring one image against its reference (and perceptually), per-term variants
   src/compare/compare.cpp
   src/compare/colour_difference.cpp
@@ -27,6 +28,7 @@ add_library(shadelab_grader STATIC
   src/grading/localise.cpp
   src/grading/tolerance.cpp
   src/grading/unit_tests.cpp
+  src/grading/timing.cpp
   # report/: the verdict as a table, results.json, JUnit, Gradescope, HTML
   src/report/report.cpp
   src/report/junit_report.cpp

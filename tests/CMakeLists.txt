@@ -274,11 +274,11 @@ endif()
 # The term and mistake images and the envelopes (refs/terms, refs/mistakes,
 # refs/envelopes) agree with the solutions: hundreds of renders each (the
 # envelopes 8 per scene), so one CLI call per kind and exercise, which ctest
-# runs side by side.
+# runs side by side. Timings (refs/timings.json) only need one per scene.
 if(TARGET shadelab_solutions)
   file(GLOB _exercise_dirs LIST_DIRECTORIES true RELATIVE "${PROJECT_SOURCE_DIR}/exercises"
        "${PROJECT_SOURCE_DIR}/exercises/[0-9][0-9]_*")
-  foreach(kind IN ITEMS terms mistakes envelopes)
+  foreach(kind IN ITEMS terms mistakes envelopes timings)
     foreach(exercise IN LISTS _exercise_dirs)
       if(IS_DIRECTORY "${PROJECT_SOURCE_DIR}/exercises/${exercise}")
         add_test(NAME refs.check_${kind}.${exercise}

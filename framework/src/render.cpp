@@ -1,6 +1,7 @@
 // Framework internals: students need not read this.
 #include "shadelab/render.h"
 
+#include "framebuffer.h"
 #include "pipelines.h"
 
 #include <chrono>
@@ -39,6 +40,24 @@ RenderResult renderScene(const Scene& scene, const Implementation& impl) {
   result.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   result.cpu_milliseconds = processCpuMilliseconds() - cpu_start;
   return result;
+}
+
+void warmUpRenderer() {
+  auto context = createHeadlessContext();
+  const GlApi& gl = context->gl();
+  detail::Framebuffer fb(gl, 256, 256, GL_RGBA8, 1);
+  gl.glViewport(0, 0, 256, 256);
+  gl.glClearColor(0, 0, 0, 1);
+  gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl.glBegin(GL_TRIANGLES);  // as many vertices as a sphere scene sends, so its buffers grow once here
+  for (int i = 0; i < 4096; ++i) {
+    const float x = float(i % 64) / 32 - 1, y = float(i / 64) / 32 - 1;
+    gl.glColor4f(1, 0, 0, 1), gl.glVertex2f(x, y);
+    gl.glColor4f(0, 1, 0, 1), gl.glVertex2f(x + 0.03f, y);
+    gl.glColor4f(0, 0, 1, 1), gl.glVertex2f(x, y + 0.03f);
+  }
+  gl.glEnd();
+  (void)fb.read(0);
 }
 
 NumericIssues findNumericIssues(const Image& image) {

@@ -64,6 +64,41 @@ TEST(Cli, RefsCheckFailsWhenAReferenceIsWrong) {
   EXPECT_NE(run.output.find("FAIL"), std::string::npos) << run.output;
 }
 
+// Every scene has the solutions' render time (refs/timings.json); a tree
+// without one fails the check, and `refs update --only timings` makes it.
+TEST(Cli, RefsTimingsAreMadeByTheirCommandAndCheckedForEveryScene) {
+  if (!haveSolutions()) GTEST_SKIP() << "no solutions/ in this tree (student kit)";
+  const fs::path root = tempDir("refs-timings");
+  const fs::path src = fs::path(SHADELAB_SOURCE_ROOT) / "exercises/01_color";
+  fs::create_directories(root / "exercises/01_color/scenes");
+  fs::create_directories(root / "exercises/01_color/refs");
+  for (const char* name : {"parallelogram", "triangle_smooth_3f"})
+    fs::copy_file(src / "scenes" / (std::string(name) + ".json"), root / "exercises/01_color/scenes" / (std::string(name) + ".json"));
+  const CommandResult missing = runShadelab("refs check --only timings --root " + root.string());
+  EXPECT_EQ(missing.exit_code, 1) << missing.output;
+  EXPECT_NE(missing.output.find("01_color/parallelogram [timing]: FAIL: " + (root / "exercises/01_color/refs/timings.json").string() +
+                                " has no render time for it (run `shadelab refs update --only timings`)"),
+            std::string::npos) << missing.output;
+  const CommandResult update = runShadelab("refs update --only timings --root " + root.string());
+  ASSERT_EQ(update.exit_code, 0) << update.output;
+  const nlohmann::json timings = readJson(root / "exercises/01_color/refs/timings.json");
+  EXPECT_EQ(timings["rounds"], 5);
+  EXPECT_NE(timings["machine"].get<std::string>().find("cores"), std::string::npos) << timings["machine"];
+  for (const char* name : {"parallelogram", "triangle_smooth_3f"}) {
+    const auto& t = timings["scenes"][name];
+    EXPECT_GT(t["min_ms"].get<double>(), 0) << name;
+    EXPECT_LE(t["min_ms"].get<double>(), t["median_ms"].get<double>()) << name;
+    EXPECT_LE(t["median_ms"].get<double>(), t["max_ms"].get<double>()) << name;
+  }
+  const CommandResult check = runShadelab("refs check --only timings --root " + root.string());
+  EXPECT_EQ(check.exit_code, 0) << check.output;
+  // A malformed file is located; grading goes on without the reference's times.
+  std::ofstream(root / "exercises/01_color/refs/timings.json") << "{\"scenes\": {\"parallelogram\": {\"median_ms\": -1}}}";
+  const CommandResult bad = runShadelab("refs check --only timings --root " + root.string());
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("timings.json:1:"), std::string::npos) << bad.output;
+}
+
 TEST(Cli, RenderWritesTheImage) {
   if (!haveSolutions()) GTEST_SKIP() << "no solutions/ in this tree (student kit)";
   const fs::path out = tempDir("render") / "p.png";

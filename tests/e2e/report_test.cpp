@@ -251,3 +251,36 @@ TEST(Report, SolutionsReportHasEveryFileAndOnlyPassingCards) {
   for (const auto& t : gs["tests"]) max += t["max_score"].get<double>(), score += t["score"].get<double>();
   EXPECT_EQ(score, max) << "full marks";
 }
+
+// The render-time section: the slowest scenes beside the solutions' times
+// (refs/timings.json), and the error-against-time chart, drawn by Chart.js
+// (it sizes the canvas when it draws), only where some scene has an error.
+TEST(Report, TimingNamesTheSlowestScenesAndChartsErrorsOnlyWhereThereAreSome) {
+  if (!haveSolutions()) GTEST_SKIP() << "no mistake modules (student kit)";
+  ASSERT_TRUE(haveChromium()) << "chromium is missing: run scripts/setup (it installs scripts/packages.txt)";
+  const Graded& g = gradedNoNlGate();
+  EXPECT_FALSE(g.results["machine"].get<std::string>().empty());
+  EXPECT_FALSE(g.results["reference_timing_machine"].get<std::string>().empty());
+  for (const auto& s : g.results["scenes"])
+    if (s["status"] == "pass" || s["status"] == "fail")
+      EXPECT_GT(s["reference_render_ms"].get<double>(), 0) << s["id"] << ": every scene has the solutions' time";
+  const std::string page = readText(g.dir / "index.html");
+  const auto slowest = page.find("<ol class=\"slowest\">");
+  ASSERT_NE(slowest, std::string::npos);
+  const long named = count(page.substr(slowest, page.find("</ol>", slowest) - slowest), "<li>");
+  EXPECT_EQ(named, std::min<long>(5, g.results["scenes"].size())) << "the slowest five";
+  EXPECT_NE(page.find("(the reference: "), std::string::npos);
+  EXPECT_TRUE(fs::exists(g.dir / "chart.min.js")) << "Chart.js beside the page";
+  const std::string dom = chromium("--dump-dom file://" + fs::absolute(g.dir / "index.html").string());
+  const std::regex drawn("<canvas id=\"chart\"[^>]*style=\"display: block; box-sizing: border-box;");
+  EXPECT_TRUE(std::regex_search(dom, drawn)) << "Chart.js drew the chart";
+
+  const fs::path clean = tempDir("report-clean") / "R";
+  const CommandResult run = runShadelab("grade --impl solutions --scenes 01_color/parallelogram 01_color/triangle_smooth_3f --report " +
+                                        clean.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const std::string quiet = readText(clean / "index.html");
+  EXPECT_EQ(quiet.find("<canvas"), std::string::npos) << "nothing to chart when every error is 0";
+  EXPECT_NE(quiet.find("no error to chart"), std::string::npos);
+  EXPECT_NE(quiet.find("<ol class=\"slowest\">"), std::string::npos) << "the slowest scenes are still named";
+}

@@ -230,8 +230,9 @@ TEST(Sweep, ChartDrawsInChromiumAndSaysWhatIsMissingWithoutChartJs) {
   EXPECT_GT(blue, 150) << "phong's points and error bars";
   EXPECT_GT(ink, 400) << "the frontier and the axis labels";
   const std::string dom = chromium("--dump-dom file://" + fs::absolute(s.dir / "index.html").string());
-  EXPECT_EQ(dom.find("<p class=\"no-chart\">"), std::string::npos) << "Chart.js was found";
-  EXPECT_NE(dom.find("<canvas id=\"chart\""), std::string::npos);
+  // (The script's own text holds the no-chart message; the chart's box is what is replaced.)
+  EXPECT_NE(dom.find("<div id=\"chart-box\"><canvas id=\"chart\""), std::string::npos) << "Chart.js was found";
+  EXPECT_NE(dom.find("style=\"display: block; box-sizing: border-box;"), std::string::npos) << "and sized the canvas it drew";
 
   const fs::path bare = tempDir("sweep-no-chartjs");
   const CommandResult run = runShadelab("sweep 01_color/triangle_smooth_3f --impl solutions --repeats 1 --out " +
@@ -239,6 +240,7 @@ TEST(Sweep, ChartDrawsInChromiumAndSaysWhatIsMissingWithoutChartJs) {
   ASSERT_EQ(run.exit_code, 0) << run.output;
   fs::remove(bare / "chart.min.js");
   const std::string without = chromium("--dump-dom file://" + fs::absolute(bare / "index.html").string());
-  EXPECT_NE(without.find("<p class=\"no-chart\">The chart needs Chart.js"), std::string::npos) << without.substr(0, 2000);
+  EXPECT_EQ(without.find("<div id=\"chart-box\">"), std::string::npos) << "replaced by what to install";
+  EXPECT_NE(without.find("\n<p class=\"no-chart\">The chart needs Chart.js"), std::string::npos) << without.substr(0, 3000);
   EXPECT_NE(without.find("<table id=\"points\""), std::string::npos) << "the table stays";
 }

@@ -37,4 +37,10 @@ NumericIssues findNumericIssues(const Image& image);
 // included) propagate to the caller.
 RenderResult renderScene(const Scene& scene, const Implementation& impl);
 
+// One small triangle drawn by the framework alone (no student code), so that
+// the renderer's one-time start-up in a process (llvmpipe initialises LLVM and
+// compiles its first shaders: about 30 ms) is not counted in the render time
+// of the first scene a render engine draws.
+void warmUpRenderer();
+
 }  // namespace shadelab

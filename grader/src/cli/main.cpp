@@ -378,8 +378,8 @@ int main(int argc, char** argv) {
   auto* refs_check = refs->add_subcommand("check", "fail when a stored reference and the solutions disagree");
   for (auto* cmd : {refs_update, refs_check}) {
     cmd->add_option("--scenes", refs_patterns, "only these scenes (shell patterns)");
-    cmd->add_option("--only", refs_kinds, "only these kinds of image (default: all)")
-        ->check(CLI::IsMember({"references", "terms", "mistakes", "envelopes"}));
+    cmd->add_option("--only", refs_kinds, "only these kinds (default: all; timings are the solutions' render times)")
+        ->check(CLI::IsMember({"references", "terms", "mistakes", "envelopes", "timings"}));
     addRoot(cmd, common);
     addWorkers(cmd, common);
   }
@@ -424,7 +424,7 @@ int main(int argc, char** argv) {
       return refs_kinds.empty() || std::find(refs_kinds.begin(), refs_kinds.end(), k) != refs_kinds.end();
     };
     RefsOptions options{common.root, common.workers("solutions"), executableDir() / "modules", refs_patterns,
-                        {kind("references"), kind("terms"), kind("mistakes"), kind("envelopes")}};
+                        {kind("references"), kind("terms"), kind("mistakes"), kind("envelopes"), kind("timings")}};
     if (*refs_update) return updateReferences(options, std::cout);
     if (*refs_check) return checkReferences(options, std::cout);
   } catch (const SceneError& e) {

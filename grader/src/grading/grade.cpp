@@ -3,6 +3,8 @@
 #include "shadelab/atomic_file.h"
 #include "shadelab/grader/envelope.h"
 #include "shadelab/grader/localise.h"
+#include "shadelab/grader/reference_timings.h"
+#include "shadelab/grader/timing.h"
 
 #include <algorithm>
 #include <atomic>
@@ -10,6 +12,7 @@
 #include <cstdio>
 #include <exception>
 #include <functional>
+#include <iostream>
 #include <optional>
 #include <thread>
 
@@ -187,6 +190,22 @@ void explainNeededStub(SceneGrade& g) {
   }
 }
 
+// The solutions' render times beside the student's. They only inform: a
+// malformed timings file is reported and grading goes on.
+void attachReferenceTimes(GradeRun& run) {
+  for (const auto& g : run.scenes)
+    if (!g.gl.renderer.empty()) {
+      run.machine = describeMachine(g.gl.renderer);
+      break;
+    }
+  try {
+    for (auto& g : run.scenes)
+      if (const auto t = referenceTiming(g.entry, &run.reference_timing_machine)) g.reference_render_ms = t->median;
+  } catch (const SceneError& e) {
+    std::cerr << "warning: " << e.what() << " (render times are shown without the reference's)\n";
+  }
+}
+
 }  // namespace
 
 GradeRun grade(const GradeOptions& options) {
@@ -278,6 +297,7 @@ GradeRun grade(const GradeOptions& options) {
     if (!mistakeAgreesWithLocalisation(g, !options.unit_tests_dir.empty())) g.mistake.reset();
   for (auto& g : run.scenes)
     if (const std::string terms = termSummary(g.terms); !terms.empty()) g.message += "; " + terms;
+  attachReferenceTimes(run);
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return run;
 }

@@ -291,6 +291,11 @@ WorkerResult renderOne(const Scene& scene, const WorkerOptions& options, const E
     }
   }
 
+  try {
+    warmUpRenderer();  // before any student code: the first scene's time is then like any other's
+  } catch (const std::exception&) {
+    // No GL here: the first scene says so, with the backend's own words.
+  }
   const std::string module_bytes = readFile(options.module);
   fenv_t clean_fenv;
   fegetenv(&clean_fenv);

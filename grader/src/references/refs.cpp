@@ -4,10 +4,14 @@
 #include "shadelab/grader/compare.h"
 #include "shadelab/grader/envelope.h"
 #include "shadelab/grader/mistakes.h"
+#include "shadelab/grader/reference_timings.h"
+#include "shadelab/grader/timing.h"
 #include "shadelab/grader/terms.h"
 
+#include <algorithm>
 #include <functional>
 #include <map>
+#include <random>
 
 namespace shadelab::grader {
 
@@ -203,6 +207,55 @@ void reportStiffness(const std::map<std::string, std::vector<Stiffness>>& stiff,
   }
 }
 
+// Every selected scene rendered by the solutions kRounds times, one render at a
+// time, each round in its own order (a burst of load spreads over all scenes);
+// each exercise's refs/timings.json gets the median and range.
+constexpr int kTimingRounds = 5;
+
+std::size_t measureTimings(const Selection& s, const RefsOptions& options, std::ostream& out) {
+  WorkerOptions workers = options.workers;  // the plain solutions: the traced ones record calls
+  workers.jobs = 1;
+  workers.shuffle_seed = 0;
+  std::vector<std::vector<double>> samples(s.entries.size());
+  std::string renderer;
+  std::size_t failures = 0;
+  std::mt19937_64 random(1);
+  for (int round = 0; round < kTimingRounds; ++round) {
+    std::vector<std::size_t> order(s.entries.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::shuffle(order.begin(), order.end(), random);
+    std::vector<const Scene*> scenes;
+    for (std::size_t i : order) scenes.push_back(&s.scenes[i]);
+    const auto results = renderInWorkers(scenes, workers);
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      const WorkerResult& r = results[k];
+      if (r.outcome == Outcome::Rendered) {
+        samples[order[k]].push_back(r.render.milliseconds);
+        renderer = r.render.gl.renderer;
+      } else if (round == 0) {
+        out << s.entries[order[k]].id() << " [timing]: FAIL: " << toString(r.outcome) << ": " << r.message << "\n";
+        ++failures;
+      }
+    }
+  }
+  std::map<fs::path, ReferenceTimings> files;
+  for (std::size_t i = 0; i < s.entries.size(); ++i) {
+    if (samples[i].empty()) continue;
+    const fs::path file = timingsFile(s.entries[i]);
+    if (!files.count(file)) files[file] = loadReferenceTimings(file);  // other scenes' timings stay
+    ReferenceTimings& t = files[file];
+    t.machine = describeMachine(renderer);
+    t.rounds = kTimingRounds;
+    t.scenes[s.entries[i].name] = intervalOf(samples[i]);
+  }
+  for (const auto& [file, timings] : files) {
+    saveReferenceTimings(timings, file);
+    out << "timings: wrote " << file.string() << " (" << timings.scenes.size() << " scenes, median of " << kTimingRounds
+        << " on " << timings.machine << ")\n";
+  }
+  return failures;
+}
+
 }  // namespace
 
 int updateReferences(const RefsOptions& options, std::ostream& out) {
@@ -283,6 +336,7 @@ int updateReferences(const RefsOptions& options, std::ostream& out) {
     });
     reportStiffness(stiff, out);
   }
+  if (options.kinds.timings) failures += measureTimings(s, options, out);
   out << written << " images written" << (failures ? ", " + std::to_string(failures) + " failures" : "") << "\n";
   return failures == 0 ? 0 : 1;
 }
@@ -331,6 +385,15 @@ int checkReferences(const RefsOptions& options, std::ostream& out) {
       return same;
     });
   }
+  if (options.kinds.timings)
+    for (const auto& e : s.entries) {
+      ++checked;
+      if (!referenceTiming(e)) {
+        out << e.id() << " [timing]: FAIL: " << timingsFile(e).string()
+            << " has no render time for it (run `shadelab refs update --only timings`)\n";
+        ++failures;
+      }
+    }
   out << checked - failures << "/" << checked << " references agree with the solutions\n";
   return failures == 0 ? 0 : 1;
 }

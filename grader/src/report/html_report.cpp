@@ -1,10 +1,11 @@
-// The HTML report: one self-contained page (inline CSS, script and chart) beside
-// the images grade() wrote, so the folder opens from disk and can be zipped or
-// served as is. Scenes that need attention come first, fully open; passing ones
+// The HTML report: one page (inline CSS and script) beside the images grade()
+// wrote and Chart.js (chart_library.h), so the folder opens from disk and can
+// be zipped or served as is. Scenes that need attention come first, fully open; passing ones
 // are folded.
 #include "shadelab/grader/report.h"
 #include "shadelab/grader/localise.h"
 
+#include "report/chart_library.h"
 #include "report/markup.h"
 
 #include <algorithm>
@@ -62,7 +63,7 @@ class Page {
   std::string build() {
     head();
     summary();
-    chart();
+    timing();
     out_ << "<section id=\"scenes\"><h2>Scenes</h2>\n"
          << "<p class=\"filters\"><label><input type=\"checkbox\" id=\"only-attention\"> only scenes that need "
             "attention</label></p>\n";
@@ -97,6 +98,7 @@ class Page {
     out_ << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
          << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
          << "<title>shadelab report: " << esc(run_.implementation) << "</title>\n<style>" << kStyle << "</style>\n"
+         << (chartShown() ? std::string("<script src=\"") + detail::kChartLibraryFile + "\"></script>\n" : "")
          << "</head><body>\n<header><h1>shadelab report</h1>\n<p class=\"meta\">implementation <b>"
          << esc(run_.implementation) << "</b> &middot; renderer <b id=\"renderer\">" << esc(renderer)
          << "</b> &middot; GL <b>" << esc(version) << "</b> &middot; compiler <b>" << esc(compilerDescription())
@@ -146,37 +148,54 @@ class Page {
     out_ << "<p class=\"note\">Graded in " << num(run_.seconds) << " s.</p></section>\n";
   }
 
-  // Render time against the error each scene left, one dot per scene.
-  void chart() {
-    const int w = 640, h = 300, left = 56, bottom = 40, top = 12, right = 16;
-    double max_ms = 1, max_rmse = 1;
-    for (const auto& s : run_.scenes) {
-      max_ms = std::max(max_ms, s.render_ms);
-      max_rmse = std::max(max_rmse, s.comparison.matched_rmse);
+  // Scenes that rendered and were compared: the chart's points.
+  std::vector<const SceneGrade*> compared() const {
+    std::vector<const SceneGrade*> out;
+    for (const auto& s : run_.scenes)
+      if (s.render_ms > 0 && s.comparison.width > 0) out.push_back(&s);
+    return out;
+  }
+  // The chart says something only where some scene has an error to show.
+  bool chartShown() const {
+    for (const SceneGrade* s : compared())
+      if (s->comparison.matched_rmse > 0) return true;
+    return false;
+  }
+
+  // The slowest scenes beside the reference's times, then the error against
+  // render time (one point per scene) where there is an error to show.
+  void timing() {
+    std::vector<const SceneGrade*> scenes = compared();
+    if (scenes.empty()) return;
+    std::stable_sort(scenes.begin(), scenes.end(), [](const auto* a, const auto* b) { return a->render_ms > b->render_ms; });
+    out_ << "<section id=\"timing\"><h2>Render time</h2>\n<p>Your slowest scenes:</p><ol class=\"slowest\">\n";
+    for (std::size_t i = 0; i < std::min<std::size_t>(5, scenes.size()); ++i) {
+      const SceneGrade& s = *scenes[i];
+      out_ << "<li><a href=\"#" << anchor(s) << "\">" << esc(s.entry.id()) << "</a> " << num(s.render_ms, 1) << " ms";
+      if (s.reference_render_ms > 0)
+        out_ << " (the reference: " << num(s.reference_render_ms, 1) << " ms, " << num(s.render_ms / s.reference_render_ms, 1)
+             << "&times;)";
+      out_ << "</li>\n";
     }
-    const auto x = [&](double ms) { return left + (w - left - right) * ms / max_ms; };
-    const auto y = [&](double rmse) { return h - bottom - (h - bottom - top) * std::sqrt(rmse / max_rmse); };
-    out_ << "<section id=\"chart\"><h2>Error against render time</h2>\n<svg viewBox=\"0 0 " << w << " " << h
-         << "\" width=\"" << w << "\" height=\"" << h << "\" role=\"img\" aria-label=\"error against render time\">\n"
-         << "<line x1=\"" << left << "\" y1=\"" << h - bottom << "\" x2=\"" << w - right << "\" y2=\"" << h - bottom
-         << "\" class=\"axis\"/><line x1=\"" << left << "\" y1=\"" << top << "\" x2=\"" << left << "\" y2=\""
-         << h - bottom << "\" class=\"axis\"/>\n";
-    for (int i = 0; i <= 4; ++i) {
-      const double ms = max_ms * i / 4, rmse = max_rmse * i * i / 16.0;
-      out_ << "<text x=\"" << x(ms) << "\" y=\"" << h - bottom + 16 << "\" text-anchor=\"middle\">" << num(ms, 0)
-           << "</text><text x=\"" << left - 6 << "\" y=\"" << y(rmse) + 4 << "\" text-anchor=\"end\">" << num(rmse, 1)
-           << "</text>\n";
+    out_ << "</ol>\n<p class=\"note\">Times are the render's own (drawing, shading, read-back), one render each, on "
+         << esc(run_.machine) << ".";
+    if (!run_.reference_timing_machine.empty())
+      out_ << " The reference's: the solutions' median of 5, on " << esc(run_.reference_timing_machine)
+           << (run_.reference_timing_machine == run_.machine ? "" : " (another machine: compare with care)") << ".";
+    out_ << "</p>\n";
+    if (!chartShown()) {
+      out_ << "<p class=\"note\">Every rendered scene matches its reference exactly: no error to chart against time.</p></section>\n";
+      return;
     }
-    out_ << "<text x=\"" << (left + w - right) / 2 << "\" y=\"" << h - 6
-         << "\" text-anchor=\"middle\">render time (ms)</text><text transform=\"translate(14," << (top + h - bottom) / 2
-         << ") rotate(-90)\" text-anchor=\"middle\">matched RMSE (8-bit steps, square-root scale)</text>\n";
-    for (const auto& s : run_.scenes) {
-      if (s.render_ms <= 0) continue;
-      out_ << "<a href=\"#" << anchor(s) << "\"><circle cx=\"" << x(s.render_ms) << "\" cy=\"" << y(s.comparison.matched_rmse)
-           << "\" r=\"5\" class=\"dot " << statusClass(s.status) << "\"><title>" << esc(s.entry.id()) << ": "
-           << num(s.render_ms, 1) << " ms, RMSE " << num(s.comparison.matched_rmse) << "</title></circle></a>\n";
-    }
-    out_ << "</svg></section>\n";
+    nlohmann::json points = nlohmann::json::array();
+    for (const SceneGrade* s : scenes)
+      points.push_back({{"id", s->entry.id()}, {"anchor", anchor(*s)}, {"ms", s->render_ms},
+                        {"reference_ms", s->reference_render_ms}, {"rmse", s->comparison.matched_rmse},
+                        {"status", statusClass(s->status)}});
+    out_ << "<h3>Error against render time</h3>\n<div id=\"chart-box\"><canvas id=\"chart\" role=\"img\" "
+            "aria-label=\"error against render time\"></canvas></div>\n<p class=\"note\" id=\"floor\"></p>\n"
+         << "<script>\nconst scenePoints = " << detail::scriptJson(points) << ";\n" << detail::chartHelpersScript()
+         << kChartScript << "</script></section>\n";
   }
 
   static std::string anchor(const SceneGrade& s) {
@@ -288,7 +307,8 @@ class Page {
   void metrics(const SceneGrade& s) {
     const Comparison& c = s.comparison;
     const Tolerance& t = s.tolerance;
-    out_ << "<dl class=\"metrics\"><dt>render time</dt><dd>" << num(s.render_ms, 1) << " ms</dd>";
+    out_ << "<dl class=\"metrics\"><dt>render time</dt><dd>" << num(s.render_ms, 1) << " ms"
+         << (s.reference_render_ms > 0 ? " (the reference: " + num(s.reference_render_ms, 1) + " ms)" : "") << "</dd>";
     if (c.width > 0)
       out_ << "<dt>max error</dt><dd>" << num(c.max_error, 0) << "/255 (" << c.matched_max_error << " after &plusmn;"
            << t.position_tolerance << " px)</dd><dt>RMSE</dt><dd>" << num(c.rmse) << " (" << num(c.matched_rmse)
@@ -309,11 +329,10 @@ header h1{margin:16px 0 4px}.meta,.note{color:#555;font-size:13px}
 section{background:#fff;border:1px solid #dde1e6;border-radius:8px;padding:12px 16px;margin:14px 0}
 .total{font-size:22px}.score{font-size:40px;font-weight:700}
 .badge{display:inline-block;padding:1px 8px;border-radius:10px;font-size:13px;font-weight:600;color:#fff}
-.badge.pass,.dot.pass{background:#1a7f37;fill:#1a7f37}.badge.warn,.dot.warn{background:#b58100;fill:#b58100}
-.badge.fail,.dot.fail{background:#cf222e;fill:#cf222e}.badge.todo,.dot.todo{background:#6e7781;fill:#6e7781}
-.badge.error,.dot.error{background:#8250df;fill:#8250df}
+.badge.pass{background:#1a7f37}.badge.warn{background:#b58100}
+.badge.fail{background:#cf222e}.badge.todo{background:#6e7781}.badge.error{background:#8250df}
 table{border-collapse:collapse;margin:8px 0}td,th{border-bottom:1px solid #e5e7eb;padding:3px 10px;text-align:left;font-size:13px}
-svg text{font-size:11px;fill:#444}.axis{stroke:#888}
+#chart-box{position:relative;height:360px}.slowest{margin:4px 0}.no-chart{padding:12px;background:#fff8c5;border-radius:6px}
 .card{border-left:5px solid #1a7f37;background:#fff;margin:10px 0;padding:6px 12px;border-radius:6px}
 .card.fail{border-left-color:#cf222e}.card.warn{border-left-color:#b58100}.card.todo{border-left-color:#6e7781}.card.error{border-left-color:#8250df}
 summary{cursor:pointer;padding:4px 0}.points{float:right;font-variant-numeric:tabular-nums}
@@ -332,6 +351,35 @@ dl.metrics{display:grid;grid-template-columns:max-content 1fr;gap:2px 12px;font-
 .look-at{background:#eef6ff;border-left:4px solid #0969da;padding:6px 10px}.fix-first code,.functions code{font-size:12px;background:#f3f4f6;padding:0 4px;border-radius:3px}
 body.only-attention .card.pass{display:none}
 )css";
+
+  // One dataset per status, coloured as the badges; a point links to its card.
+  static constexpr const char* kChartScript = R"js(
+(function(){
+  if (typeof Chart === 'undefined') { shadelabNoChart('chart-box'); return; }
+  const colours = {pass: '#1a7f37', warn: '#b58100', fail: '#cf222e', error: '#8250df', todo: '#6e7781'};
+  const positive = scenePoints.map(p => p.rmse).filter(v => v > 0);
+  const floor = Math.min(...positive) / 2;
+  const datasets = Object.keys(colours).map(status => ({
+    label: status, borderColor: colours[status], backgroundColor: colours[status] + 'b0', pointRadius: 5, pointHoverRadius: 8,
+    data: scenePoints.filter(p => p.status === status).map(p => ({x: p.ms, y: Math.max(p.rmse, floor), p}))
+  })).filter(d => d.data.length > 0);
+  new Chart(document.getElementById('chart'), {
+    type: 'scatter', data: {datasets},
+    options: {animation: false, maintainAspectRatio: false,
+      onClick: (event, elements) => { if (elements.length) location.hash = datasets[elements[0].datasetIndex].data[elements[0].index].p.anchor; },
+      plugins: {legend: {position: 'bottom'}, tooltip: {callbacks: {label: c => {
+        const p = c.raw.p;
+        return p.id + ': ' + p.ms.toFixed(1) + ' ms' + (p.reference_ms > 0 ? ' (reference ' + p.reference_ms.toFixed(1) + ' ms)' : '') +
+               ', matched RMSE ' + p.rmse.toFixed(2);
+      }}}},
+      scales: {
+        x: {type: 'logarithmic', title: {display: true, text: 'render time, ms'}, ticks: {callback: shadelabLogTick, autoSkip: false}},
+        y: {type: 'logarithmic', title: {display: true, text: 'matched RMSE against the reference (8-bit steps)'},
+            ticks: {callback: shadelabLogTick, autoSkip: false}}}}});
+  if (positive.length < scenePoints.length)
+    document.getElementById('floor').textContent = 'Scenes without error are drawn at ' + floor.toPrecision(2) + ', below the smallest error.';
+})();
+)js";
 
   static constexpr const char* kScript = R"js(
 (function(){

@@ -3,6 +3,7 @@
 #include "shadelab/grader/localise.h"
 
 #include "shadelab/atomic_file.h"
+#include "report/chart_library.h"
 
 #include <algorithm>
 #include <cmath>
@@ -70,14 +71,15 @@ void printTable(const GradeRun& run, std::ostream& out) {
   std::size_t id_width = 5;
   for (const auto& s : run.scenes) id_width = std::max(id_width, s.entry.id().size());
   out << pad("scene", id_width) << "  " << pad("status", 16) << pad("points", 12) << pad("max err", 9)
-      << pad("failing", 10) << "render ms\n";
+      << pad("failing", 10) << pad("render ms", 11) << "reference ms\n";
   for (const auto& s : run.scenes) {
     const bool compared = s.status == Status::Pass || s.status == Status::Warn || s.status == Status::Fail;
     out << pad(s.entry.id(), id_width) << "  " << pad(toString(s.status), 16)
         << pad(fixed(s.points, 1) + "/" + fixed(s.max_points, 1), 12)
         << pad(compared ? std::to_string(s.comparison.matched_max_error) + "/255" : "-", 9)
         << pad(compared ? fixed(100 * s.comparison.failing_fraction, 2) + "%" : "-", 10)
-        << (s.status == Status::NotImplemented ? std::string("-") : fixed(s.render_ms, 1)) << "\n";
+        << pad(s.status == Status::NotImplemented ? std::string("-") : fixed(s.render_ms, 1), 11)
+        << (s.reference_render_ms > 0 ? fixed(s.reference_render_ms, 1) : std::string("-")) << "\n";
     if (s.status != Status::Pass) out << "    " << s.message << "\n";
     if (!s.localisation.explanation.empty())
       out << "    " << (s.localisation.look_at.empty() ? "" : "look at " + s.localisation.look_at + ": ")
@@ -139,6 +141,7 @@ nlohmann::json toJson(const GradeRun& run) {
         {"functions", s.functions}, {"tests", s.roles.tests}, {"also_calls", s.roles.also_calls},
         {"status", toString(s.status)}, {"message", s.message},
         {"points", s.points}, {"max_points", s.max_points}, {"render_ms", s.render_ms},
+        {"reference_render_ms", s.reference_render_ms > 0 ? nlohmann::json(s.reference_render_ms) : nlohmann::json()},
         {"tolerance", toleranceJson(s.tolerance)}, {"metrics", comparisonJson(s.comparison)},
         {"terms", terms}, {"mistake", mistake},
         {"localisation", {{"look_at", s.localisation.look_at}, {"fixed_by", s.localisation.fixed_by},
@@ -164,6 +167,7 @@ nlohmann::json toJson(const GradeRun& run) {
           {"tasks_to_fix", tasksJson(run)},
           {"localisation", {{"renders", run.localisation_renders}, {"seconds", run.phase_seconds.count("localisation") ? run.phase_seconds.at("localisation") : 0.0}}},
           {"timings", run.phase_seconds},
+          {"machine", run.machine}, {"reference_timing_machine", run.reference_timing_machine},
           {"seconds", run.seconds}, {"all_passed", run.allPassed()}, {"held_out_included", run.held_out_included},
           {"renderer", renderer}, {"compiler", compilerDescription()}, {"scenes", scenes}};
 }
@@ -177,6 +181,7 @@ void writeReportFolder(const GradeRun& run, const std::filesystem::path& report_
   writeJsonReport(run, report_dir / "results.json");
   writeFileAtomically(report_dir / "junit.xml", junitXml(run));
   writeFileAtomically(report_dir / "gradescope.json", gradescopeJson(run).dump(2) + "\n");
+  detail::copyChartLibrary(report_dir);  // the page's chart; without it the page says what to install
   writeFileAtomically(report_dir / "index.html", htmlReport(run, report_dir));
 }
 

@@ -4,51 +4,22 @@
 
 #include "shadelab/grader/colour_difference.h"
 #include "shadelab/grader/compare.h"
+#include "shadelab/grader/timing.h"
 #include "sweep/parameters.h"
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <numeric>
 #include <random>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 
 namespace shadelab::grader {
 
 using sweeps::Settings;
 
 namespace {
-
-double loadAverage() {
-  std::ifstream in("/proc/loadavg");
-  double one_minute = 0;
-  in >> one_minute;
-  return one_minute;
-}
-
-std::string cpuModel() {
-  std::ifstream in("/proc/cpuinfo");
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind("model name", 0) == 0) {
-      const auto colon = line.find(':');
-      return colon == std::string::npos ? line : line.substr(line.find_first_not_of(' ', colon + 1));
-    }
-  return "unknown CPU";
-}
-
-Interval interval(std::vector<double> samples) {
-  Interval i;
-  if (samples.empty()) return i;
-  std::sort(samples.begin(), samples.end());
-  const std::size_t n = samples.size();
-  i.median = n % 2 ? samples[n / 2] : (samples[n / 2 - 1] + samples[n / 2]) / 2;
-  i.min = samples.front();
-  i.max = samples.back();
-  return i;
-}
 
 // The axes: the scene kind's defaults, then the command line's replacements and
 // additions, each value tried on the scene so that a bad one is refused up front.
@@ -214,7 +185,7 @@ SweepResult sweep(const Scene& scene, const SweepOptions& options) {
   workers.jobs = 1;        // one render at a time: the times are compared with each other
   workers.shuffle_seed = 0;  // the order is chosen here
   result.machine.cpu = cpuModel();
-  result.machine.cores = std::thread::hardware_concurrency();
+  result.machine.cores = cpuCores();
   result.machine.load_before = loadAverage();
 
   Image converged;
@@ -257,8 +228,8 @@ SweepResult sweep(const Scene& scene, const SweepOptions& options) {
   for (std::size_t i = 0; i < points.size(); ++i) {
     SweepPoint& p = points[i];
     if (!p.failure.empty()) continue;
-    p.wall_ms = interval(p.wall_samples);
-    p.cpu_ms = interval(cpu[i]);
+    p.wall_ms = intervalOf(p.wall_samples);
+    p.cpu_ms = intervalOf(cpu[i]);
     p.converged = errorAgainst(images[i], converged, options.tolerance);
     if (result.has_reference && options.reference.width == scene.width && options.reference.height == scene.height)
       p.reference = errorAgainst(images[i], options.reference, options.tolerance, options.envelope);

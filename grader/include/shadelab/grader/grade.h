@@ -63,6 +63,7 @@ struct SceneGrade {
   Comparison comparison;
   Tolerance tolerance;
   double render_ms = 0;
+  double reference_render_ms = 0;  // the solutions' median (refs/timings.json); 0: not measured
   GlInfo gl;
   std::vector<std::string> gl_errors;
   NumericIssues numeric;
@@ -98,6 +99,8 @@ struct GradeRun {
   int localisation_renders = 0;              // the substitution renders it took
   // Wall seconds per phase ("render", "unit tests", ...): results.json's "timings".
   std::map<std::string, double> phase_seconds;
+  std::string machine;                   // where it ran (timing.h's describeMachine)
+  std::string reference_timing_machine;  // where the reference render times were measured; "": none known
   bool allPassed() const;
 };
 

@@ -5,6 +5,7 @@
 //   refs/terms/<scene>.<term>.png      lit scenes: one lighting term alone (terms.h)
 //   refs/mistakes/<scene>.<Name>.png   a known mistake's render, where it fails the scene (mistakes.h)
 //   refs/envelopes/<scene>.png         where the scene is stiff, the slack per pixel (envelope.h)
+// and refs/timings.json, the solutions' render time per scene (reference_timings.h).
 #pragma once
 
 #include "shadelab/grader/worker.h"
@@ -17,7 +18,7 @@
 namespace shadelab::grader {
 
 struct RefsKinds {
-  bool references = true, terms = true, mistakes = true, envelopes = true;
+  bool references = true, terms = true, mistakes = true, envelopes = true, timings = true;
 };
 
 struct RefsOptions {
@@ -35,7 +36,7 @@ int updateReferences(const RefsOptions& options, std::ostream& out);
 // Renders again and compares with the stored images: bit-exact when the stored
 // one was made by the same renderer, within the scene's tolerance when not (and
 // says so). Mistake images are checked where they are stored. Returns 0 when
-// every image agrees, 1 otherwise.
+// every image agrees, 1 otherwise. Timings are only checked to exist for every scene.
 int checkReferences(const RefsOptions& options, std::ostream& out);
 
 }  // namespace shadelab::grader

@@ -7,6 +7,7 @@
 // reference. docs/error-vs-time.md says how to read it.
 #pragma once
 
+#include "shadelab/grader/timing.h"
 #include "shadelab/grader/tolerance.h"
 #include "shadelab/grader/worker.h"
 #include "shadelab/image.h"
@@ -38,11 +39,6 @@ struct SweepOptions {
   std::uint64_t seed = 1;          // the order of the configurations within each round
   Tolerance tolerance;             // the scene's: failing shares are counted with it
   Image reference, envelope;       // the scene's stored reference and envelope; empty: none
-};
-
-// The median of a configuration's timings and their range.
-struct Interval {
-  double median = 0, min = 0, max = 0;
 };
 
 // One configuration's render against one image, on the scene's pixel grid.
