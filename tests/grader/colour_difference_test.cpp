@@ -45,7 +45,7 @@ TEST(ColourDifference, ImagesGiveMeanPercentileAndMax) {
   EXPECT_EQ(colourDifference(a, b).max, 0);
   for (int x = 0; x < 10; ++x) b.set(x, 0, {0.6f, 0.5f, 0.5f, 1});  // one row of ten differs
   const ColourDifference d = colourDifference(a, b);
-  const double one = ciede2000(labFromSrgb(0.5, 0.5, 0.5), labFromSrgb(0.6, 0.5, 0.5));
+  const double one = ciede2000(labFromSrgb(0.5f, 0.5f, 0.5f), labFromSrgb(0.6f, 0.5f, 0.5f));  // the stored floats
   EXPECT_NEAR(d.mean, one / 10, 1e-9);
   EXPECT_NEAR(d.max, one, 1e-9);
   EXPECT_EQ(d.p95, one) << "10% of the pixels differ, so the 95th percentile is one of them";
