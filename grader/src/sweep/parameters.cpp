@@ -17,6 +17,7 @@ using Values = std::vector<std::string>;
 constexpr int kMaxSide = 4096;
 // Converged meshes stop here: finer is no longer visible at these image sizes.
 constexpr int kMaxSubdivisions = 256;
+constexpr double kMaxTessellation = 16;  // the largest factor tessellation takes
 
 std::string shortNumber(double v) {
   char text[32];
@@ -152,10 +153,11 @@ const std::vector<Knob> kKnobs = {
        for (Object o : s.objects)
          if (subdividable(o))
            for (int* n : subdivisions(o)) most = std::max(most, double(*n));
-       return shortNumber(std::max(largest(values), std::min(4 * largest(values), kMaxSubdivisions / most)));
+       return shortNumber(
+           std::max(largest(values), std::min({4 * largest(values), kMaxSubdivisions / most, kMaxTessellation})));
      },
      [](Scene& s, const std::string& v) {
-       const double f = number(v, "tessellation", 0.0625, 16);
+       const double f = number(v, "tessellation", 0.0625, kMaxTessellation);
        for (Object& o : s.objects)
          if (subdividable(o))
            for (int* n : subdivisions(o)) {
