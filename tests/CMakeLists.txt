@@ -192,8 +192,10 @@ shadelab_add_test(grader_tests
   grader/compare_test.cpp
   grader/colour_difference_test.cpp
   grader/envelope_test.cpp
+  grader/sweep_parameters_test.cpp
   LABELS grader
   LIBS shadelab::grader)
+target_include_directories(grader_tests PRIVATE "${PROJECT_SOURCE_DIR}/grader/src")  # sweep/parameters.h
 # Grading policy: the built-in defaults equal the shipped and documented ones;
 # scenes' "grading" and grading.json read with located errors.
 shadelab_add_test(policy_tests
