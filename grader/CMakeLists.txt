@@ -57,11 +57,17 @@ target_link_libraries(shadelab_grader PRIVATE LibArchive::LibArchive)  # submiss
 target_link_libraries(shadelab_grader PRIVATE shadelab::module_recipe)
 target_compile_definitions(shadelab_grader PRIVATE SHADELAB_VERSION="${PROJECT_VERSION}")
 
-# The CLI lives at build/shadelab; it finds modules in build/modules/.
+# The CLI lives at build/shadelab-cli, started by build/shadelab (a launcher
+# that links nothing: src/cli/launcher.cpp); it finds modules in build/modules/.
 add_executable(shadelab src/cli/main.cpp)
 target_link_libraries(shadelab PRIVATE shadelab::grader CLI11::CLI11 shadelab::warnings)
 target_compile_definitions(shadelab PRIVATE SHADELAB_SOURCE_ROOT="${SHADELAB_SOURCE_ROOT}")
-set_target_properties(shadelab PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
+set_target_properties(shadelab PROPERTIES OUTPUT_NAME shadelab-cli RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
+add_executable(shadelab_launcher src/cli/launcher.cpp "${PROJECT_SOURCE_DIR}/framework/src/huge_pages.cpp")
+target_include_directories(shadelab_launcher PRIVATE "${PROJECT_SOURCE_DIR}/framework/include")
+target_link_libraries(shadelab_launcher PRIVATE shadelab::warnings)
+set_target_properties(shadelab_launcher PROPERTIES OUTPUT_NAME shadelab RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
+add_dependencies(shadelab shadelab_launcher)
 # The unit-test server: loads a submission's module inside the sandbox and
 # answers the trusted unit-test programs' calls (grader/src/isolation/).
 add_executable(shadelab_unit_server src/isolation/unit_server_main.cpp)

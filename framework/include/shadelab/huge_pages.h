@@ -12,4 +12,10 @@ namespace shadelab {
 // (then the program carries on without it).
 void enableHugePageMalloc(char** argv);
 
+// Sets the tunable in this process's environment for the programs it
+// executes; false when it was set already. build/shadelab (a launcher with no
+// libraries to load) does this and executes the CLI, which then needs no
+// re-execution: one start-up of its 260 libraries instead of two.
+bool requestHugePageMalloc();
+
 }  // namespace shadelab

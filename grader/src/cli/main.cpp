@@ -259,14 +259,8 @@ int sweepCommand(const Common& c, const SweepRequest& request) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // `shadelab view ...` is the viewer, a program of its own (it links GLFW and ImGui).
-  if (argc > 1 && std::strcmp(argv[1], "view") == 0) {
-    const std::string viewer = (executableDir() / "shadelab-view").string();
-    argv[1] = const_cast<char*>(viewer.c_str());
-    execv(viewer.c_str(), argv + 1);
-    std::cerr << "error: cannot start " << viewer << ": " << std::strerror(errno) << " (build the target shadelab-view)\n";
-    return 2;
-  }
+  // build/shadelab (launcher.cpp) has set the tunable and started `view` itself;
+  // run as shadelab-cli, it turns the tunable on here.
   shadelab::enableHugePageMalloc(argv);  // docs/performance.md
   CLI::App app{"shadelab: color, lighting and texture exercises with automated grading"};
   app.require_subcommand(1);
