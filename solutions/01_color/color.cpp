@@ -37,8 +37,9 @@ void drawParallelogram(const float color[3]) {
   glColor3fv(color);
   glVertex2f(0.0f, 0.0f);
   glVertex2f(1.0f, 0.0f);
-  glVertex2f(1.5f, 1.118f);
-  glVertex2f(0.5f, 1.118f);
+  const bool crossed = mistake("ParallelogramVerticesCrossed");  // the last two corners swapped: a bow tie
+  glVertex2f(crossed ? 0.5f : 1.5f, 1.118f);
+  glVertex2f(crossed ? 1.5f : 0.5f, 1.118f);
   glEnd();
 }
 
@@ -46,9 +47,11 @@ void drawColoredMesh3f(const Mesh& mesh) {
   glBegin(beginMode(mesh.primitive));
   for (std::uint32_t i : mesh.indices) {
     const Color4& c = mesh.colors[i];
-    glColor3f(c.r, c.g, c.b);
+    const bool late = mistake("ColorAfterVertex");  // each vertex then takes the colour set before it
+    if (!late) glColor3f(c.r, c.g, c.b);
     const Vec3& p = mesh.positions[i];
     glVertex3f(p.x, p.y, p.z);
+    if (late) glColor3f(c.r, c.g, c.b);
   }
   glEnd();
 }
@@ -57,14 +60,19 @@ void drawColoredMesh3ub(const Mesh& mesh) {
   glBegin(beginMode(mesh.primitive));
   for (std::uint32_t i : mesh.indices) {
     const Color4& c = mesh.colors[i];
-    glColor3ub(floatToUnorm8(c.r), floatToUnorm8(c.g), floatToUnorm8(c.b));
+    if (mistake("ColorBytesNotScaled"))  // a float in [0, 1] cast to a byte is 0 (or 1)
+      glColor3ub(static_cast<GLubyte>(c.r), static_cast<GLubyte>(c.g), static_cast<GLubyte>(c.b));
+    else
+      glColor3ub(floatToUnorm8(c.r), floatToUnorm8(c.g), floatToUnorm8(c.b));
     const Vec3& p = mesh.positions[i];
     glVertex3f(p.x, p.y, p.z);
   }
   glEnd();
 }
 
-void setShadeModel(ShadeModel model) { glShadeModel(model == ShadeModel::Flat ? GL_FLAT : GL_SMOOTH); }
+void setShadeModel(ShadeModel model) {
+  glShadeModel(model == ShadeModel::Flat && !mistake("ShadeModelAlwaysSmooth") ? GL_FLAT : GL_SMOOTH);
+}
 
 std::uint8_t floatToUnorm8(float c) {
   if (!(c > 0.0f)) return 0;  // negative, zero and NaN

@@ -129,6 +129,10 @@ std::vector<Vec3> smoothNormals(const Mesh& mesh) {
   for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
     const auto i0 = mesh.indices[t], i1 = mesh.indices[t + 1], i2 = mesh.indices[t + 2];
     const Vec3 weighted = glm::cross(mesh.positions[i1] - mesh.positions[i0], mesh.positions[i2] - mesh.positions[i0]);
+    if (mistake("SmoothNormalsOverwritten")) {  // = for +=: each vertex keeps the last face it is in
+      sums[i0] = sums[i1] = sums[i2] = weighted;
+      continue;
+    }
     sums[i0] += weighted;
     sums[i1] += weighted;
     sums[i2] += weighted;
@@ -152,12 +156,14 @@ void enableLighting(int light_count) {
 void setLightModel(const LightModel& model) {
   glLightModelfv(GL_LIGHT_MODEL_AMBIENT, &model.ambient[0]);
   glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, model.local_viewer ? GL_TRUE : GL_FALSE);
-  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, model.two_side ? GL_TRUE : GL_FALSE);
+  if (!mistake("TwoSideIgnored")) glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, model.two_side ? GL_TRUE : GL_FALSE);
 }
 
 void setLight(int index, const Light& light) {
   const GLenum id = GL_LIGHT0 + index;
-  glLightfv(id, GL_POSITION, &light.position[0]);
+  // A w of 1 makes a directional light a point light at its direction.
+  const Vec4 position = mistake("LightPositionWAlwaysOne") ? Vec4(Vec3(light.position), 1.0f) : light.position;
+  glLightfv(id, GL_POSITION, &position[0]);
   glLightfv(id, GL_AMBIENT, &light.ambient[0]);
   glLightfv(id, GL_DIFFUSE, &light.diffuse[0]);
   glLightfv(id, GL_SPECULAR, &light.specular[0]);
@@ -174,16 +180,18 @@ void setMaterial(const Material& m) {
   glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, &m.diffuse[0]);
   glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, &m.specular[0]);
   glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, &m.emission[0]);
-  glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, m.shininess);
+  if (!mistake("ShininessNotSet")) glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, m.shininess);
 }
 
 void drawLitMesh(const Mesh& mesh) {
   glBegin(beginMode(mesh.primitive));
   for (std::uint32_t i : mesh.indices) {
     const Vec3& n = mesh.normals[i];
-    glNormal3f(n.x, n.y, n.z);
+    const bool late = mistake("NormalAfterVertex");  // each vertex then takes the previous vertex's normal
+    if (!late) glNormal3f(n.x, n.y, n.z);
     const Vec3& p = mesh.positions[i];
     glVertex3f(p.x, p.y, p.z);
+    if (late) glNormal3f(n.x, n.y, n.z);
   }
   glEnd();
 }

@@ -239,6 +239,7 @@ Texture8 scaleImage(const Texture8& in, int out_w, int out_h) {
 Vec2 sphereMapping(const Vec3& p) {
   double turn = std::atan2(double(p.y), double(p.x)) / (2 * kPi);
   if (turn < 0) turn += 1;
+  if (mistake("SphereMappingLongitudeReversed") && turn > 0) turn = 1 - turn;  // atan2(x, y): the globe mirrored
   float s = static_cast<float>(turn);
   if (s >= 1.0f) s = 0.0f;  // after rounding to float: 1 - 1e-9 becomes 1.0f
   const double z = std::clamp(double(p.z), -1.0, 1.0);
@@ -259,7 +260,7 @@ CubeFace cubeMapFace(const Vec3& d, Vec2& st) {
   CubeFace face;
   float sc, tc, ma;
   if (ax >= ay && ax >= az) {
-    face = d.x >= 0 ? CubeFace::PositiveX : CubeFace::NegativeX;
+    face = (d.x >= 0) != mistake("CubeFaceXSignsSwapped") ? CubeFace::PositiveX : CubeFace::NegativeX;
     sc = d.x >= 0 ? -d.z : d.z, tc = -d.y, ma = ax;
   } else if (ay >= az) {
     face = d.y >= 0 ? CubeFace::PositiveY : CubeFace::NegativeY;
@@ -282,7 +283,8 @@ unsigned createTexture(const std::vector<Texture8>& levels, const SamplerState& 
                  GL_RGBA, GL_UNSIGNED_BYTE, levels[level].rgba.data());
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, static_cast<GLint>(levels.size()) - 1);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, s.mag == Filter::Linear ? GL_LINEAR : GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, glMinFilter(s.min, s.mip));
+  // Left out, GL's default NEAREST_MIPMAP_LINEAR applies (here: nearest within level 0).
+  if (!mistake("MinFilterNotSet")) glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, glMinFilter(s.min, s.mip));
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, glWrap(s.wrap_s));
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, glWrap(s.wrap_t));
   glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, &s.border[0]);
@@ -292,16 +294,18 @@ unsigned createTexture(const std::vector<Texture8>& levels, const SamplerState& 
 void setTextureEnvironment(EnvMode mode) {
   glEnable(GL_TEXTURE_2D);
   const GLint env = mode == EnvMode::Modulate ? GL_MODULATE : mode == EnvMode::Replace ? GL_REPLACE : GL_DECAL;
-  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, env);
+  if (!mistake("EnvModeNotSet")) glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, env);  // GL's default: MODULATE
 }
 
 void drawTexturedMesh(const Mesh& mesh) {
   glBegin(beginMode(mesh.primitive));
   for (std::uint32_t i : mesh.indices) {
     const Vec2& uv = mesh.texcoords[i];
-    glTexCoord2f(uv.x, uv.y);
+    const bool late = mistake("TexCoordAfterVertex");  // each vertex then takes the previous vertex's (s, t)
+    if (!late) glTexCoord2f(uv.x, uv.y);
     if (!mesh.normals.empty()) glNormal3f(mesh.normals[i].x, mesh.normals[i].y, mesh.normals[i].z);
     glVertex3f(mesh.positions[i].x, mesh.positions[i].y, mesh.positions[i].z);
+    if (late) glTexCoord2f(uv.x, uv.y);
   }
   glEnd();
 }
@@ -312,7 +316,7 @@ unsigned createCubeMap(const std::array<Texture8, 6>& faces) {
   glBindTexture(GL_TEXTURE_CUBE_MAP, name);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   for (int f = 0; f < 6; ++f)
-    glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, GL_RGBA8, faces[f].width, faces[f].height, 0, GL_RGBA,
+    glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + (mistake("CubeMapFacesInReverse") ? 5 - f : f), 0, GL_RGBA8, faces[f].width, faces[f].height, 0, GL_RGBA,
                  GL_UNSIGNED_BYTE, faces[f].rgba.data());
   glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR);

@@ -276,6 +276,64 @@ TEST(Mistakes, ModulateIgnoresFragmentFailsOnlyCppModulatedTextures) {
   });
 }
 
+namespace {
+// The GL track's own calls: what Mesa draws from the student's glBegin/glEnd.
+bool drawnByGl(const shadelab::Scene& s) { return s.pipeline == shadelab::Pipeline::Gl; }
+bool unlitGl(const shadelab::Scene& s, shadelab::GlDraw draw) {
+  return drawnByGl(s) && !s.lighting && any(s, [&](const auto& o) { return o.draw == draw && !o.texture; });
+}
+bool litByGl(const shadelab::Scene& s) { return drawnByGl(s) && s.lighting; }
+bool texturedByGl(const shadelab::Scene& s) { return drawnByGl(s) && any(s, [](const auto& o) { return o.texture.has_value(); }); }
+}  // namespace
+
+TEST(Mistakes, ParallelogramVerticesCrossedFailsOnlyGlParallelograms) {
+  expectFailsExactlyWhere("ParallelogramVerticesCrossed",
+                          [](const auto& s) { return unlitGl(s, shadelab::GlDraw::Parallelogram); });
+}
+TEST(Mistakes, ColorAfterVertexFailsOnlyGlFloatColourMeshes) {
+  expectFailsExactlyWhere("ColorAfterVertex", [](const auto& s) { return unlitGl(s, shadelab::GlDraw::ColoredMesh3f); });
+}
+TEST(Mistakes, ColorBytesNotScaledFailsOnlyGlByteColourMeshes) {
+  expectFailsExactlyWhere("ColorBytesNotScaled", [](const auto& s) { return unlitGl(s, shadelab::GlDraw::ColoredMesh3ub); });
+}
+TEST(Mistakes, ShadeModelAlwaysSmoothFailsOnlyFlatGlScenes) {
+  expectFailsExactlyWhere("ShadeModelAlwaysSmooth",
+                          [](const auto& s) { return drawnByGl(s) && s.shade_model == shadelab::ex01::ShadeModel::Flat; });
+}
+TEST(Mistakes, SmoothNormalsOverwrittenFailsOnlyScenesWithSmoothNormals) {
+  expectFailsExactlyWhere("SmoothNormalsOverwritten", [](const auto& s) {
+    return s.lighting && any(s, [](const auto& o) { return o.normals == shadelab::NormalSource::Smooth; });
+  });
+}
+TEST(Mistakes, TwoSideIgnoredFailsOnlyTwoSidedGlScenes) {
+  expectFailsExactlyWhere("TwoSideIgnored", [](const auto& s) { return litByGl(s) && s.light_model.two_side; });
+}
+TEST(Mistakes, LightPositionWAlwaysOneFailsOnlyGlScenesWithADirectionalLight) {
+  expectFailsExactlyWhere("LightPositionWAlwaysOne",
+                          [](const auto& s) { return litByGl(s) && anyLight(s, [](const auto& l) { return !positional(l); }); });
+}
+TEST(Mistakes, ShininessNotSetFailsOnlySpecularGlScenes) {
+  expectFailsExactlyWhere("ShininessNotSet", [](const auto& s) { return litByGl(s) && hasSpecular(s); });
+}
+TEST(Mistakes, NormalAfterVertexFailsOnlyLitGlScenes) { expectFailsExactlyWhere("NormalAfterVertex", litByGl); }
+TEST(Mistakes, SphereMappingLongitudeReversedFailsOnlySphereMappedScenes) {
+  expectFailsExactlyWhere("SphereMappingLongitudeReversed",
+                          [](const auto& s) { return any(s, [](const auto& o) { return o.sphere_mapping; }); });
+}
+TEST(Mistakes, CubeFaceXSignsSwappedFailsOnlyCubeBackgroundsInCpp) {
+  expectFailsExactlyWhere("CubeFaceXSignsSwapped", cubeBackgroundInCpp);
+}
+TEST(Mistakes, MinFilterNotSetFailsOnlyGlTexturedScenes) { expectFailsExactlyWhere("MinFilterNotSet", texturedByGl); }
+TEST(Mistakes, EnvModeNotSetFailsOnlyGlTexturesThatDoNotModulate) {
+  expectFailsExactlyWhere("EnvModeNotSet", [](const auto& s) {
+    return texturedByGl(s) && any(s, [](const auto& o) { return o.texture && o.texture->env != shadelab::EnvMode::Modulate; });
+  });
+}
+TEST(Mistakes, TexCoordAfterVertexFailsOnlyGlTexturedScenes) { expectFailsExactlyWhere("TexCoordAfterVertex", texturedByGl); }
+TEST(Mistakes, CubeMapFacesInReverseFailsOnlyGlCubeBackgrounds) {
+  expectFailsExactlyWhere("CubeMapFacesInReverse", [](const auto& s) { return drawnByGl(s) && s.background_cube_map; });
+}
+
 // The names the solution files test with mistake("Name"), each once.
 std::set<std::string> mistakesInSolutions() {
   std::set<std::string> names;
@@ -312,7 +370,7 @@ TEST(Mistakes, CatalogueSolutionsModulesAndTestsAgree) {
   }
   EXPECT_EQ(in_solutions, std::set<std::string>(in_json.begin(), in_json.end()))
       << "the solutions' mistake(\"Name\") tests and mistakes.json name different mistakes";
-  EXPECT_GE(in_json.size(), 26u);
+  EXPECT_GE(in_json.size(), 41u);
 
   const std::set<std::string> names(in_json.begin(), in_json.end());
   for (const auto& file : fs::directory_iterator(fs::path(SHADELAB_BUILD_DIR) / "modules")) {

@@ -367,13 +367,14 @@ int main(int argc, char** argv) {
 
   auto* refs = app.add_subcommand("refs", "reference images, made from the solutions");
   refs->require_subcommand(1);
-  std::vector<std::string> refs_patterns, refs_kinds;
+  std::vector<std::string> refs_patterns, refs_kinds, refs_mistakes;
   auto* refs_update = refs->add_subcommand("update", "regenerate references from the solutions");
   auto* refs_check = refs->add_subcommand("check", "fail when a stored reference and the solutions disagree");
   for (auto* cmd : {refs_update, refs_check}) {
     cmd->add_option("--scenes", refs_patterns, "only these scenes (shell patterns)");
     cmd->add_option("--only", refs_kinds, "only these kinds (default: all; timings are the solutions' render times)")
         ->check(CLI::IsMember({"references", "terms", "mistakes", "envelopes", "timings"}));
+    cmd->add_option("--mistake", refs_mistakes, "only these known mistakes' images (names in solutions/mistakes.json)");
     addRoot(cmd, common);
     addWorkers(cmd, common);
   }
@@ -418,7 +419,8 @@ int main(int argc, char** argv) {
       return refs_kinds.empty() || std::find(refs_kinds.begin(), refs_kinds.end(), k) != refs_kinds.end();
     };
     RefsOptions options{common.root, common.workers("solutions"), executableDir() / "modules", refs_patterns,
-                        {kind("references"), kind("terms"), kind("mistakes"), kind("envelopes"), kind("timings")}};
+                        {kind("references"), kind("terms"), kind("mistakes"), kind("envelopes"), kind("timings")},
+                        refs_mistakes};
     if (*refs_update) return updateReferences(options, std::cout);
     if (*refs_check) return checkReferences(options, std::cout);
   } catch (const SceneError& e) {

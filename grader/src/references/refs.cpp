@@ -256,6 +256,18 @@ std::size_t measureTimings(const Selection& s, const RefsOptions& options, std::
   return failures;
 }
 
+// The catalogue, or the part of it --mistake names (an unknown name is an error).
+std::vector<KnownMistake> selectedMistakes(const RefsOptions& options) {
+  std::vector<KnownMistake> all = loadMistakeCatalogue(options.root), chosen;
+  for (const auto& name : options.mistakes) {
+    const auto it = std::find_if(all.begin(), all.end(), [&](const KnownMistake& m) { return m.name == name; });
+    if (it == all.end())
+      throw std::invalid_argument("--mistake " + name + ": no such mistake in solutions/mistakes.json");
+    chosen.push_back(*it);
+  }
+  return options.mistakes.empty() ? all : chosen;
+}
+
 }  // namespace
 
 int updateReferences(const RefsOptions& options, std::ostream& out) {
@@ -280,7 +292,7 @@ int updateReferences(const RefsOptions& options, std::ostream& out) {
       renderJobs(referenceJobs(s, options, options.kinds.terms, options.kinds.references), options.workers, out, write);
 
   if (options.kinds.mistakes) {
-    for (const KnownMistake& mistake : loadMistakeCatalogue(options.root)) {
+    for (const KnownMistake& mistake : selectedMistakes(options)) {
       if (!fs::exists(mistakeModule(options, mistake.name))) {
         out << mistake.name << ": FAIL: no module " << mistakeModule(options, mistake.name).string()
             << " (build the target shadelab_mistakes)\n";
@@ -345,7 +357,7 @@ int checkReferences(const RefsOptions& options, std::ostream& out) {
   const Selection s = select(options);
   std::vector<Job> jobs = referenceJobs(s, options, options.kinds.terms, options.kinds.references);
   if (options.kinds.mistakes)
-    for (const KnownMistake& mistake : loadMistakeCatalogue(options.root))
+    for (const KnownMistake& mistake : selectedMistakes(options))
       for (std::size_t i = 0; i < s.entries.size(); ++i)
         if (fs::exists(mistakeReference(s.entries[i], mistake.name)))
           jobs.push_back({&s.entries[i], s.scenes[i], s.gradings[i].tolerance, mistakeModule(options, mistake.name),

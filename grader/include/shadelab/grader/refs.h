@@ -27,6 +27,7 @@ struct RefsOptions {
   std::filesystem::path modules_dir;  // where shadelab_mistake_<Name>.so are
   std::vector<std::string> patterns;
   RefsKinds kinds;
+  std::vector<std::string> mistakes;  // only these known mistakes (empty: all)
 };
 
 // Renders every selected scene (public and held-out) with the solutions (and
