@@ -4,6 +4,7 @@
 
 #include "shadelab/atomic_file.h"
 #include "report/chart_library.h"
+#include "report/fixed.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,12 +13,8 @@
 namespace shadelab::grader {
 
 namespace {
-std::string fixed(double v, int digits) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", digits, v);
-  return text;
-}
 
+using detail::fixed;
 std::string pad(std::string s, std::size_t width) {
   if (s.size() < width) s.append(width - s.size(), ' ');
   return s;

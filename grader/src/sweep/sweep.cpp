@@ -144,6 +144,12 @@ Image upscaleNearest(const Image& image, int width, int height) {
   return out;
 }
 
+std::string settingsText(const std::vector<std::pair<std::string, std::string>>& settings) {
+  std::string text;
+  for (const auto& [name, value] : settings) text += (text.empty() ? "" : " ") + name + "=" + value;
+  return text.empty() ? "the scene as it is" : text;
+}
+
 std::string describeSweepParameters() {
   std::ostringstream out;
   for (const auto& k : sweeps::knobs()) out << "  " << k.name << ": " << k.about << "\n";
@@ -169,7 +175,7 @@ SweepResult sweep(const Scene& scene, const SweepOptions& options) {
   for (std::size_t i = 0; i < configurations.size(); ++i) {
     SweepPoint& p = points[i];
     p.settings = configurations[i];
-    for (const auto& [name, value] : p.settings) p.label += (p.label.empty() ? "" : " ") + name + "=" + value;
+    p.label = settingsText(p.settings);
     Settings all = result.held;
     all.insert(all.end(), p.settings.begin(), p.settings.end());
     try {

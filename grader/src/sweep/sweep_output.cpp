@@ -2,6 +2,7 @@
 #include "shadelab/grader/sweep.h"
 
 #include "shadelab/atomic_file.h"
+#include "report/fixed.h"
 #include "sweep/sweep_page.h"
 
 #include <nlohmann/json.hpp>
@@ -14,17 +15,7 @@ namespace shadelab::grader {
 
 namespace {
 
-std::string fixed(double v, int digits) {
-  char text[48];
-  std::snprintf(text, sizeof text, "%.*f", digits, v);
-  return text;
-}
-
-std::string settingsText(const std::vector<std::pair<std::string, std::string>>& settings) {
-  std::string text;
-  for (const auto& [name, value] : settings) text += (text.empty() ? "" : " ") + name + "=" + value;
-  return text.empty() ? "the scene as it is" : text;
-}
+using detail::fixed;
 
 // A CSV field in quotes, its quotes doubled (RFC 4180).
 std::string quoted(const std::string& text) {

@@ -1,6 +1,7 @@
 #include "sweep/sweep_page.h"
 
 #include "report/chart_library.h"
+#include "report/fixed.h"
 #include "report/markup.h"
 #include "shadelab/atomic_file.h"
 
@@ -11,19 +12,9 @@ namespace shadelab::grader {
 
 namespace {
 
+using detail::fixed;
+
 std::string esc(const std::string& text) { return detail::escapeMarkup(text); }
-
-std::string fixed(double v, int digits) {
-  char text[48];
-  std::snprintf(text, sizeof text, "%.*f", digits, v);
-  return text;
-}
-
-std::string settingsText(const std::vector<std::pair<std::string, std::string>>& settings) {
-  std::string text;
-  for (const auto& [name, value] : settings) text += (text.empty() ? "" : ", ") + name + " " + value;
-  return text.empty() ? "as the scene is" : text;
-}
 
 constexpr const char* kStyle = R"CSS(
 body { font: 14px/1.45 system-ui, sans-serif; margin: 24px auto; max-width: 1100px; color: #1f2328; padding: 0 16px; }

@@ -83,6 +83,9 @@ struct SweepResult {
 // on a scene without a texture, a value out of range), naming what it can.
 SweepResult sweep(const Scene& scene, const SweepOptions& options);
 
+// "pipeline=phong supersampling=4", or "the scene as it is" for none: labels and headers.
+std::string settingsText(const std::vector<std::pair<std::string, std::string>>& settings);
+
 // The parameters and default values `shadelab sweep --help` lists.
 std::string describeSweepParameters();
 
