@@ -141,7 +141,7 @@ const std::vector<Knob> kKnobs = {
      }},
 
     {"tessellation",
-     "a factor on every generated sphere's, torus's and plane's subdivisions (0.25 to 16); meshes with per-vertex colours keep theirs",
+     "a factor on every generated sphere's, torus's and plane's subdivisions (0.0625 to 16); meshes with per-vertex colours keep theirs",
      [](const Scene& s) { return anyObject(s, subdividable); },
      [](const Scene& s) -> Values {
        if (sceneKind(s) != "lighting") return {};
