@@ -35,7 +35,9 @@ TEST(SweepParameters, NoSettingsRemakeTheSceneAsItIs) {
     ASSERT_EQ(same.objects.size(), s.objects.size()) << id;
     for (std::size_t i = 0; i < s.objects.size(); ++i) {
       EXPECT_EQ(same.objects[i].mesh.positions, s.objects[i].mesh.positions) << id;
-      if (s.objects[i].texture) EXPECT_EQ(same.objects[i].texture->image.rgba, s.objects[i].texture->image.rgba) << id;
+      if (s.objects[i].texture) {
+        EXPECT_EQ(same.objects[i].texture->image.rgba, s.objects[i].texture->image.rgba) << id;
+      }
     }
   }
 }

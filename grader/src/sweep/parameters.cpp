@@ -67,8 +67,7 @@ bool generatedTexture(const Object& o) {
 bool anyObject(const Scene& s, bool (*test)(const Object&)) { return std::any_of(s.objects.begin(), s.objects.end(), test); }
 
 // The subdivision counts a factor multiplies, per mesh kind.
-std::vector<int*> subdivisions(Object& o) {
-  MeshSpec& m = o.mesh_spec;
+std::vector<int*> subdivisions(MeshSpec& m) {
   switch (m.kind) {
     case MeshSpec::Kind::Sphere: return {&m.stacks, &m.slices};
     case MeshSpec::Kind::Torus: return {&m.rings, &m.sides};
@@ -150,9 +149,11 @@ const std::vector<Knob> kKnobs = {
      [](const Scene& s, const Values& values) -> std::string {
        // Four times the finest swept, as far as kMaxSubdivisions allows.
        double most = 1;
-       for (Object o : s.objects)
-         if (subdividable(o))
-           for (int* n : subdivisions(o)) most = std::max(most, double(*n));
+       for (const Object& o : s.objects)
+         if (subdividable(o)) {
+           MeshSpec spec = o.mesh_spec;  // a copy of the counts, not of the mesh
+           for (int* n : subdivisions(spec)) most = std::max(most, double(*n));
+         }
        return shortNumber(
            std::max(largest(values), std::min({4 * largest(values), kMaxSubdivisions / most, kMaxTessellation})));
      },
@@ -160,7 +161,7 @@ const std::vector<Knob> kKnobs = {
        const double f = number(v, "tessellation", 0.0625, kMaxTessellation);
        for (Object& o : s.objects)
          if (subdividable(o))
-           for (int* n : subdivisions(o)) {
+           for (int* n : subdivisions(o.mesh_spec)) {
              const int least = n == &o.mesh_spec.slices || o.mesh_spec.kind == MeshSpec::Kind::Torus ? 3
                                : o.mesh_spec.kind == MeshSpec::Kind::Sphere                        ? 2
                                                                                                    : 1;

@@ -4,6 +4,7 @@
 // parameters.cpp; sweep.cpp, the outputs and `--help` need nothing else.
 #pragma once
 
+#include "shadelab/grader/sweep.h"
 #include "shadelab/scene.h"
 
 #include <string>
@@ -12,7 +13,7 @@
 
 namespace shadelab::grader::sweeps {
 
-using Settings = std::vector<std::pair<std::string, std::string>>;  // knob name, value
+using Settings = SweepSettings;  // knob name, value
 
 struct Knob {
   const char* name;
@@ -38,7 +39,7 @@ std::string sceneKind(const Scene& scene);
 // file applies). Throws std::invalid_argument or SceneError.
 Scene configured(const Scene& scene, const Settings& settings);
 
-// The supersampling factor and the image-size factor in `settings` (1 when absent).
+// The supersampling factor in `settings` (1 when absent).
 int supersamplingOf(const Settings& settings);
 
 }  // namespace shadelab::grader::sweeps

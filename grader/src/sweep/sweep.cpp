@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -144,7 +143,7 @@ Image upscaleNearest(const Image& image, int width, int height) {
   return out;
 }
 
-std::string settingsText(const std::vector<std::pair<std::string, std::string>>& settings) {
+std::string settingsText(const SweepSettings& settings) {
   std::string text;
   for (const auto& [name, value] : settings) text += (text.empty() ? "" : " ") + name + "=" + value;
   return text.empty() ? "the scene as it is" : text;

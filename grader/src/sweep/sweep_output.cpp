@@ -35,7 +35,7 @@ nlohmann::json errorJson(const SweepError& e) {
           {"passes", e.passes}};
 }
 
-nlohmann::json settingsJson(const std::vector<std::pair<std::string, std::string>>& settings) {
+nlohmann::json settingsJson(const SweepSettings& settings) {
   nlohmann::json out = nlohmann::json::object();
   for (const auto& [name, value] : settings) out[name] = value;
   return out;

@@ -22,6 +22,9 @@
 
 namespace shadelab::grader {
 
+// Parameter name and value pairs, in the sweep's parameter order.
+using SweepSettings = std::vector<std::pair<std::string, std::string>>;
+
 // A parameter and the values it takes, as written on the command line
 // (--param tessellation=0.5,1,2).
 struct SweepParameter {
@@ -50,7 +53,7 @@ struct SweepError {
 };
 
 struct SweepPoint {
-  std::vector<std::pair<std::string, std::string>> settings;  // parameter, value, in the result's parameter order
+  SweepSettings settings;  // in the result's parameter order
   std::string label;                                          // "pipeline=phong tessellation=2 supersampling=4"
   Interval wall_ms, cpu_ms;       // the render (shading, drawing, read-back); CPU of every thread
   std::vector<double> wall_samples;
@@ -70,8 +73,8 @@ struct SweepMachine {
 struct SweepResult {
   std::string scene, kind;  // kind: "colour", "lighting" or "texture"
   std::vector<SweepParameter> parameters;  // the axes, in the order of each point's settings
-  std::vector<std::pair<std::string, std::string>> held;       // parameters given one value
-  std::vector<std::pair<std::string, std::string>> converged;  // the converged render's settings
+  SweepSettings held;       // parameters given one value
+  SweepSettings converged;  // the converged render's settings
   double converged_ms = 0;
   bool has_reference = false;
   int repeats = 0;
@@ -84,7 +87,7 @@ struct SweepResult {
 SweepResult sweep(const Scene& scene, const SweepOptions& options);
 
 // "pipeline=phong supersampling=4", or "the scene as it is" for none: labels and headers.
-std::string settingsText(const std::vector<std::pair<std::string, std::string>>& settings);
+std::string settingsText(const SweepSettings& settings);
 
 // The parameters and default values `shadelab sweep --help` lists.
 std::string describeSweepParameters();
