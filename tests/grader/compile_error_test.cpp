@@ -1,10 +1,10 @@
-// The compiler's first error as a scene shows it (grader/src/batch/submission_build.cpp):
+// The compiler's first error as a scene shows it (grader/src/batch/module_recipe.cpp):
 // the student's own file first, a header's error only when the student's file has none.
-#include "batch/submission_build.h"
+#include "shadelab/grader/module_recipe.h"
 
 #include <gtest/gtest.h>
 
-using shadelab::grader::detail::firstCompilerError;
+using shadelab::grader::firstCompilerError;
 
 TEST(CompileErrors, TheStudentsOwnFileComesFirst) {
   const std::string output =

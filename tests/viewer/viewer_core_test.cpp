@@ -304,33 +304,112 @@ TEST(ViewerWatcher, ReportsAChangeOnceAfterItHeldStill) {
   EXPECT_FALSE(watcher.changed());
 }
 
-// A copy of the student's exercises with a syntax error: the build fails with
-// the compiler's message naming the file; fixed, it builds a module that loads.
-TEST(ViewerBuilder, ASyntaxErrorGivesTheCompilersMessageAndTheFixBuildsAModule) {
+// A copy of the student's exercises whose colour file is the reference
+// solution's and whose lighting file has a syntax error.
+struct BrokenLightingCopy {
   TemporaryDirectory dir;
-  fs::copy(kRoot / "exercises", dir.path() / "exercises", fs::copy_options::recursive);
-  const fs::path lighting = dir.path() / "exercises/02_lighting/lighting.cpp";
-  const std::string good = readText(lighting);
-  std::ofstream(lighting) << good << "\nint broken(  // EX-test: a syntax error\n";
+  fs::path lighting = dir.path() / "exercises/02_lighting/lighting.cpp";
+  std::string good;
+  BrokenLightingCopy() {
+    fs::copy(kRoot / "exercises", dir.path() / "exercises", fs::copy_options::recursive);
+    fs::copy_file(kRoot / "solutions/01_color/color.cpp", dir.path() / "exercises/01_color/color.cpp",
+                  fs::copy_options::overwrite_existing);
+    good = readText(lighting);
+    std::ofstream(lighting) << good << "\nint broken(  // EX-test: a syntax error\n";
+  }
+};
 
-  ModuleBuilder builder(buildSetupFor(dir.path(), kBuild));
+// The syntax error costs its own exercise only: the module links with exercise
+// 02 as stubs, named with the compiler's first error, and exercise 01 runs the
+// student's code. Fixed, the next build is complete.
+TEST(ViewerBuilder, ASyntaxErrorStubsItsExerciseOnlyAndTheFixBuildsItAll) {
+  if (!fs::exists(kRoot / "solutions/01_color/color.cpp")) GTEST_SKIP() << "needs the solutions' sources";
+  BrokenLightingCopy copy;
+  ModuleBuilder builder(buildSetupFor(copy.dir.path(), kBuild));
   ASSERT_EQ(builder.setup().kind, BuildSetup::Kind::Direct);
-  const BuildResult failed = builder.buildNow();
-  EXPECT_FALSE(failed.ok);
-  EXPECT_TRUE(contains(failed.output, "lighting.cpp")) << failed.output;
-  EXPECT_TRUE(contains(failed.output, "error")) << failed.output;
+  const BuildResult partial = builder.buildNow();
+  ASSERT_TRUE(partial.ok) << partial.output;
+  EXPECT_FALSE(partial.complete());
+  ASSERT_EQ(partial.uncompiled.size(), 1u) << partial.output;
+  const UncompiledExercise& broken = partial.uncompiled[0];
+  EXPECT_EQ(broken.exercise, "02_lighting");
+  EXPECT_EQ(broken.source, "02_lighting/lighting.cpp");
+  EXPECT_EQ(broken.first_error.rfind("02_lighting/lighting.cpp:", 0), 0u) << broken.first_error;
+  EXPECT_TRUE(contains(broken.first_error, "error:")) << broken.first_error;
+  EXPECT_TRUE(contains(partial.output, "02_lighting runs as stubs")) << partial.output;
+  EXPECT_EQ(partial.uncompiledExercise("01_color"), nullptr);
+  {
+    const auto impl = Implementation::load(partial.module);
+    EXPECT_EQ(impl->ex01().floatToUnorm8(1.0f), 255) << "exercise 01 is the student's (solution) code";
+    try {
+      impl->ex02().lambert(Vec3(0, 0, 1), Vec3(0, 0, 1));
+      ADD_FAILURE() << "a stubbed function returned";
+    } catch (const NotImplemented& e) {
+      EXPECT_EQ(e.function(), "EX2.2 lambert") << "named as the exercise's own stub names it";
+    }
+    EXPECT_THROW(impl->ex02().normalMatrix(Mat4(1.0f)), NotImplemented);
+  }
 
   std::this_thread::sleep_for(std::chrono::milliseconds(20));  // a newer mtime than the failed attempt
-  std::ofstream(lighting) << good;
+  std::ofstream(copy.lighting) << copy.good;
   builder.request();  // the background thread, as the viewer uses it
   for (int i = 0; i < 6000 && builder.busy(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   const auto fixed = builder.take();
   ASSERT_TRUE(fixed.has_value());
-  EXPECT_TRUE(fixed->ok) << fixed->output;
+  EXPECT_TRUE(fixed->complete()) << fixed->output;
   ASSERT_TRUE(fs::exists(fixed->module));
-  EXPECT_NO_THROW(Implementation::load(fixed->module));
+  EXPECT_EQ(fixed->output.find("compiling 01_color"), std::string::npos) << "01's object was kept:\n" << fixed->output;
+  {
+    const auto impl = Implementation::load(fixed->module);
+    EXPECT_THROW(impl->ex02().lambert(Vec3(0, 0, 1), Vec3(0, 0, 1)), NotImplemented) << "the copy's own stub";
+    EXPECT_EQ(impl->ex01().floatToUnorm8(1.0f), 255);
+  }
   std::error_code ignored;
   fs::remove_all(builder.setup().cache_dir, ignored);
+}
+
+// Every source broken, or an exercise with no source: each exercise stubbed.
+TEST(ViewerBuilder, AnExerciseWithoutASourceLinksAsStubs) {
+  if (!fs::exists(kRoot / "solutions/01_color/color.cpp")) GTEST_SKIP() << "needs the solutions' sources";
+  BrokenLightingCopy copy;
+  fs::remove(copy.dir.path() / "exercises/03_texture/texture.cpp");
+  ModuleBuilder builder(buildSetupFor(copy.dir.path(), kBuild));
+  const BuildResult partial = builder.buildNow();
+  ASSERT_TRUE(partial.ok) << partial.output;
+  ASSERT_NE(partial.uncompiledExercise("03_texture"), nullptr) << partial.output;
+  EXPECT_EQ(partial.uncompiledExercise("03_texture")->first_error, "no source file in exercises/03_texture/");
+  ASSERT_NE(partial.uncompiledExercise("02_lighting"), nullptr);
+  const auto impl = Implementation::load(partial.module);
+  EXPECT_THROW(impl->ex03().nearestPowerOfTwo(3), NotImplemented);
+  EXPECT_EQ(impl->ex01().floatToUnorm8(0.0f), 0);
+  std::error_code ignored;
+  fs::remove_all(builder.setup().cache_dir, ignored);
+}
+
+// cmake mode: a failed `cmake --build` is redone file by file, so the rest
+// still runs; a cmake failure that is no compile error stays a failed build.
+// (A build folder that is not one stands in for the failing cmake build: the
+// real one cannot be broken under the other tests.)
+TEST(ViewerBuilder, AFailedCMakeBuildIsRedoneFileByFile) {
+  if (!fs::exists(kRoot / "solutions/01_color/color.cpp")) GTEST_SKIP() << "needs the solutions' sources";
+  BrokenLightingCopy copy;
+  BuildSetup setup = buildSetupFor(copy.dir.path(), kBuild);
+  setup.kind = BuildSetup::Kind::CMake;
+  setup.build_dir = copy.dir.path() / "not_a_build";
+  setup.module = setup.build_dir / "modules/shadelab_exercises.so";
+  const BuildResult partial = ModuleBuilder(setup).buildNow();
+  ASSERT_TRUE(partial.ok) << partial.output;
+  EXPECT_NE(partial.uncompiledExercise("02_lighting"), nullptr) << partial.output;
+  EXPECT_TRUE(contains(partial.output, "built each source on its own")) << partial.output;
+  EXPECT_NE(partial.module, setup.module) << "cmake's module is never replaced by a partial one";
+  EXPECT_NO_THROW(Implementation::load(partial.module));
+
+  std::ofstream(copy.lighting) << copy.good;
+  const BuildResult failed = ModuleBuilder(setup).buildNow();
+  EXPECT_FALSE(failed.ok) << failed.output;
+  EXPECT_TRUE(contains(failed.output, "the build exited with status")) << failed.output;
+  std::error_code ignored;
+  fs::remove_all(setup.cache_dir, ignored);
 }
 
 }  // namespace

@@ -255,6 +255,39 @@ TEST(ViewerStateBuild, ABuildResultLoadsItsModuleOrSaysWhyNot) {
   EXPECT_TRUE(contains(state->lastBuild()->output, "cannot load the module")) << state->lastBuild()->output;
 }
 
+// A module linked with exercise 02 as stubs (its source did not compile): 02's
+// scene shows the compiler's first error, as batch grading says it, and 01's
+// scene renders with the module; the status says "partial".
+TEST(ViewerStateBuild, AScenesUncompiledExerciseShowsItsCompileErrorTheOthersRender) {
+  if (!fs::exists(kSolutions)) GTEST_SKIP() << "needs the reference implementation (not in a student kit)";
+  auto state = started(optionsFor({kScene, "01_color/quad_flat_math"}, kStubs));
+  BuildResult partial;
+  partial.ok = true;
+  partial.module = kSolutions;
+  partial.uncompiled.push_back({"02_lighting", "02_lighting/lighting.cpp",
+                                "02_lighting/lighting.cpp:3:1: error: expected ';'"});
+  state->takeBuildResult(partial);
+  EXPECT_FALSE(state->buildFailed());
+  ASSERT_NE(state->shownSceneUncompiled(), nullptr);
+  EXPECT_TRUE(state->showBuildOutput());
+  state->render(false);
+  EXPECT_FALSE(state->shown().actual.image.has_value());
+  EXPECT_EQ(state->shown().actual.error, "compile error: 02_lighting/lighting.cpp:3:1: error: expected ';'");
+  const auto status = state->status();
+  EXPECT_EQ(status["build"]["state"], "partial");
+  EXPECT_EQ(status["build"]["uncompiled"][0]["source"], "02_lighting/lighting.cpp");
+
+  state->nextScene();
+  EXPECT_EQ(state->shownSceneUncompiled(), nullptr);
+  EXPECT_FALSE(state->showBuildOutput()) << "the other exercise's scene is not covered";
+  state->render(false);
+  EXPECT_TRUE(state->shown().actual.image.has_value()) << state->shown().actual.error;
+
+  state->previousScene();
+  state->showReference(true);
+  EXPECT_EQ(state->shownSceneUncompiled(), nullptr) << "the reference implementation compiled";
+}
+
 TEST(ViewerStateBuild, WithoutAModuleTheRenderSaysWhetherTheCodeCompiled) {
   ViewerState state(optionsFor({kScene}, kStubs));  // the module is never started
   std::ostringstream errors;

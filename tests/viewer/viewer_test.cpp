@@ -360,8 +360,9 @@ TEST_F(ViewerTest, TheDifferenceViewMarksAMistakesPixels) {
 // ---- build errors ----
 
 // A copy of the exercises holding the reference solution's code, with a syntax
-// error in lighting.cpp: the window shows the compiler's message; fixing the
-// file while the viewer runs rebuilds the module and re-renders the scene.
+// error in lighting.cpp: the window shows the compiler's message over a
+// lighting scene, a colour scene still renders (its exercise compiled), and
+// fixing the file while the viewer runs rebuilds the module and re-renders.
 TEST_F(ViewerTest, ASyntaxErrorIsShownInTheWindowAndFixingItReRenders) {
   if (!fs::exists(kRoot / "solutions/02_lighting/lighting.cpp"))
     GTEST_SKIP() << "needs the solutions' sources (not in a student kit)";
@@ -388,17 +389,33 @@ TEST_F(ViewerTest, ASyntaxErrorIsShownInTheWindowAndFixingItReRenders) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const json failed = readStatus(file("status.json"));
   ASSERT_TRUE(failed.is_object());
-  EXPECT_EQ(failed.at("build").at("state"), "failed") << failed.dump(2);
+  EXPECT_EQ(failed.at("build").at("state"), "partial") << failed.dump(2);
   const std::string output = failed.at("build").at("output").get<std::string>();
   EXPECT_TRUE(contains(output, "02_lighting/lighting.cpp")) << output;
   EXPECT_TRUE(contains(output, "error:")) << output;
   EXPECT_FALSE(failed.at("render").at("ok").get<bool>());
+  const std::string message = failed.at("render").at("message").get<std::string>();
+  EXPECT_EQ(message.rfind("compile error: 02_lighting/lighting.cpp:", 0), 0u) << message;
   // The message covers the scene's part of the window, under a red title bar.
   const Image shot = shadelab::readImage(file("error.png"));
   const float* title = shot.at(100, 20);
   EXPECT_GT(title[0], 0.4f);
   EXPECT_LT(title[1], 0.25f);
   EXPECT_LT(title[2], 0.25f);
+
+  // 1b. The same broken copy: a colour scene renders with the student's colour code.
+  const std::string colour = "01_color/quad_flat_math";
+  const CommandRun c = view("--root " + quote(root.string()) + " " + colour + " --timeout 360 --status-file " +
+                            quote(file("status-colour.json").string()) + " --screenshot " +
+                            quote(file("colour.png").string()));
+  ASSERT_EQ(c.exit_code, 0) << c.output;
+  const json other = readStatus(file("status-colour.json"));
+  EXPECT_EQ(other.at("build").at("state"), "partial") << other.dump(2);
+  EXPECT_TRUE(other.at("render").at("ok").get<bool>()) << other.dump(2);
+  EXPECT_LE(maxDifference(scenePart(file("colour.png"), other),
+                          graderRender(colour, "solutions")),
+            1)
+      << "the student's colour code (the solution's) drew the scene";
 
   // 2. Running: wait for the error, fix the file, and the next build re-renders.
   const fs::path status_file = file("status-live.json");
@@ -410,7 +427,7 @@ TEST_F(ViewerTest, ASyntaxErrorIsShownInTheWindowAndFixingItReRenders) {
   bool saw_error = false;
   for (int i = 0; i < 3000 && !saw_error; ++i) {
     const json st = readStatus(status_file);
-    saw_error = st.is_object() && st.at("build").at("state") == "failed";
+    saw_error = st.is_object() && st.at("build").at("state") == "partial";
     if (!saw_error) std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   EXPECT_TRUE(saw_error) << "the running viewer never showed the build error";

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace shadelab::viewer {
 
@@ -89,7 +90,12 @@ void drawBuildOutput(const ViewerState& state, float window_w, float window_h) {
   ImGui::SetNextWindowBgAlpha(0.96f);
   ImGui::PushStyleColor(ImGuiCol_TitleBg, ImVec4(0.55f, 0.1f, 0.1f, 1));
   ImGui::PushStyleColor(ImGuiCol_TitleBgActive, ImVec4(0.65f, 0.12f, 0.12f, 1));
-  ImGui::Begin("Build failed: your code does not compile", nullptr,
+  const UncompiledExercise* broken = state.shownSceneUncompiled();
+  const std::string title = broken == nullptr ? "Build failed: your code does not compile"
+                            : broken->source.empty()
+                                ? broken->exercise + " has no source: its functions are stubs"
+                                : broken->source + " does not compile: its exercise runs as stubs";
+  ImGui::Begin(title.c_str(), nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                    ImGuiWindowFlags_NoFocusOnAppearing);
   ImGui::PushStyleColor(ImGuiCol_Text, kYellow);

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cstdio>
 #include <fstream>
 #include <functional>
@@ -61,7 +62,8 @@ std::string shellQuote(const std::string& text) {
 CommandOutput runCommand(const std::string& command) {
   CommandOutput result;
   // LC_ALL=C: plain ASCII quotes in the compiler's messages (the window's font has no others).
-  FILE* pipe = popen(("LC_ALL=C " + command + " 2>&1").c_str(), "r");
+  // Exported: the command may be a list (cd DIR && compile).
+  FILE* pipe = popen(("export LC_ALL=C; { " + command + "; } 2>&1").c_str(), "r");
   if (pipe == nullptr) {
     result.output = "cannot run: " + command;
     return result;
@@ -82,17 +84,14 @@ BuildSetup buildSetupFor(const fs::path& root, const fs::path& build_dir) {
   BuildSetup s;
   s.root = canonicalOr(root);
   s.build_dir = canonicalOr(build_dir);
-  const std::string configured = cachedSourceDir(build_dir);
-  if (!configured.empty() && canonicalOr(configured) == s.root) {
-    s.kind = BuildSetup::Kind::CMake;
-    s.module = s.build_dir / "modules" / "shadelab_exercises.so";
-    return s;
-  }
-  s.kind = BuildSetup::Kind::Direct;
   s.cache_dir = fs::temp_directory_path() /
                 ("shadelab-view-" + std::to_string(getuid())) /
                 std::to_string(std::hash<std::string>{}(s.root.string()));
-  s.module = s.cache_dir / "shadelab_exercises.so";
+  const std::string configured = cachedSourceDir(build_dir);
+  s.kind = !configured.empty() && canonicalOr(configured) == s.root ? BuildSetup::Kind::CMake
+                                                                     : BuildSetup::Kind::Direct;
+  s.module = s.kind == BuildSetup::Kind::CMake ? s.build_dir / "modules" / "shadelab_exercises.so"
+                                               : s.cache_dir / "shadelab_exercises.so";
   // The build's own module recipe (cmake/ModuleRecipe.cmake), plus plain
   // diagnostics: the window shows the compiler's text as it is.
   const grader::ModuleRecipe& recipe = grader::moduleRecipe();
@@ -201,30 +200,59 @@ std::optional<BuildResult> ModuleBuilder::take() {
   return r;
 }
 
+const UncompiledExercise* BuildResult::uncompiledExercise(const std::string& exercise) const {
+  for (const UncompiledExercise& u : uncompiled)
+    if (u.exercise == exercise) return &u;
+  return nullptr;
+}
+
 BuildResult ModuleBuilder::buildNow() const {
   const auto start = std::chrono::steady_clock::now();
+  BuildResult r = setup_.kind == BuildSetup::Kind::CMake ? buildWithCMake() : buildDirect();
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+BuildResult ModuleBuilder::buildWithCMake() const {
   BuildResult r;
   r.module = setup_.module;
-  const auto finish = [&] {
-    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return r;
-  };
-  if (setup_.kind == BuildSetup::Kind::CMake) {
-    const CommandOutput out = runCommand(shellQuote(SHADELAB_VIEW_CMAKE) + " --build " +
-                                         shellQuote(setup_.build_dir.string()) + " --target shadelab_exercises");
-    r.ok = out.status == 0 && fs::exists(setup_.module);
-    r.output = out.output;
-    if (out.status != 0) r.output += "\n(the build exited with status " + std::to_string(out.status) + ")\n";
-    return finish();
-  }
+  const CommandOutput out = runCommand(shellQuote(SHADELAB_VIEW_CMAKE) + " --build " +
+                                       shellQuote(setup_.build_dir.string()) + " --target shadelab_exercises");
+  r.ok = out.status == 0 && fs::exists(setup_.module);
+  r.output = out.output;
+  if (r.ok) return r;
+  r.output += "\n(the build exited with status " + std::to_string(out.status) + ")\n";
+  // Some source did not compile: built file by file, the other exercises still run.
+  BuildResult each = buildDirect();
+  if (!each.ok || each.uncompiled.empty()) return r;  // not a compile error of one exercise
+  each.output = "cmake --build failed; built each source on its own instead:\n" + each.output;
+  return each;
+}
 
-  // direct: one object per source, rebuilt when its source (or any student header) is newer.
+namespace {
+
+// Bit N of the stub mask for exercise folder "NN_name"; 0 without a number.
+unsigned exerciseBit(const std::string& folder) {
+  unsigned number = 0;
+  std::size_t i = 0;
+  for (; i < folder.size() && i < 2 && std::isdigit(static_cast<unsigned char>(folder[i])); ++i)
+    number = number * 10 + static_cast<unsigned>(folder[i] - '0');
+  return i == 0 || number >= 32 ? 0u : 1u << number;
+}
+
+}  // namespace
+
+// One object per source, rebuilt when its source (or any student header) is newer.
+BuildResult ModuleBuilder::buildDirect() const {
+  BuildResult r;
+  r.module = setup_.cache_dir / "shadelab_exercises.so";  // setup_.module in direct mode; cmake's stays its own
   std::error_code error;
+  const fs::path exercises = setup_.root / "exercises";
   const fs::path objects = setup_.cache_dir / "obj";
   fs::create_directories(objects, error);
   if (error) {
     r.output = "cannot create " + objects.string() + ": " + error.message() + "\n";
-    return finish();
+    return r;
   }
   std::string common = shellQuote(setup_.compiler);
   for (const std::string& flag : setup_.flags) common += " " + shellQuote(flag);
@@ -244,65 +272,107 @@ BuildResult ModuleBuilder::buildNow() const {
   for (const fs::path& file : watchedSources(setup_.root)) {
     if (file.extension() == ".h" || file.extension() == ".hpp") newest_header = std::max(newest_header, mtime(file));
     // The module takes the sources directly in an exercise's folder, as exercises/CMakeLists.txt lists them.
-    else if (file.parent_path().parent_path() == setup_.root / "exercises") sources.push_back(file);
+    else if (file.parent_path().parent_path() == exercises) sources.push_back(file);
   }
   if (sources.empty()) {
-    r.output = "no exercise sources (*.cpp) under " + (setup_.root / "exercises").string() + "\n";
-    return finish();
+    r.output = "no exercise sources (*.cpp) under " + exercises.string() + "\n";
+    return r;
   }
-  std::vector<fs::path> object_files;
-  bool ok = true;
-  const auto compile = [&](const fs::path& source, const fs::path& folder, const std::string& name, bool student) {
-    const fs::path object = folder / (name + ".o");
-    object_files.push_back(object);
+  // Compiles into folder/name.o unless that is newer than its inputs; false when it does not compile.
+  // Student sources compile from exercises/, so messages name them as "02_lighting/lighting.cpp".
+  const auto compile = [&](const fs::path& source, const fs::path& object, bool student,
+                           const std::string& extra) {
     const auto built = mtime(object);
-    if (fs::exists(object, error) && built >= mtime(source) && (!student || built >= newest_header)) return;
-    const fs::path shown = student ? source.lexically_relative(setup_.root) : source.filename();
+    if (fs::exists(object, error) && built >= mtime(source) && (!student || built >= newest_header)) return true;
+    const fs::path shown = student ? source.lexically_relative(exercises) : source.filename();
     r.output += "compiling " + shown.string() + "\n";
-    const fs::path partial = folder / (name + ".o." + std::to_string(getpid()) + ".tmp");
-    const CommandOutput out =
-        runCommand(common + " -c " + shellQuote(source.string()) + " -o " + shellQuote(partial.string()));
+    const fs::path partial = object.string() + "." + std::to_string(getpid()) + ".tmp";
+    const std::string command =
+        (student ? "cd " + shellQuote(exercises.string()) + " && " : std::string()) + common + extra + " -c " +
+        shellQuote(student ? shown.string() : source.string()) + " -o " + shellQuote(partial.string());
+    const CommandOutput out = runCommand(command);
     r.output += out.output;
     if (out.status != 0) {
-      ok = false;
+      if (student) {
+        const std::string exercise = shown.begin()->string();
+        if (r.uncompiledExercise(exercise) == nullptr)
+          r.uncompiled.push_back({exercise, shown.string(), grader::firstCompilerError(out.output)});
+      }
       fs::remove(partial, error);
       fs::remove(object, error);
-      return;
+      return false;
     }
     fs::rename(partial, object, error);
+    return true;
   };
+  std::vector<std::pair<std::string, fs::path>> student_objects;  // exercise folder, object
   for (const fs::path& source : sources) {
-    std::string name = source.lexically_relative(setup_.root / "exercises").string();
+    const fs::path relative = source.lexically_relative(exercises);
+    std::string name = relative.string();
     std::replace(name.begin(), name.end(), '/', '_');
-    compile(source, objects, name, true);
+    const fs::path object = objects / (name + ".o");
+    if (compile(source, object, true, "")) student_objects.emplace_back(relative.begin()->string(), object);
+  }
+  // An exercise the recipe lists with no source at all links as stubs too.
+  for (const std::string& listed : grader::moduleRecipe().sources) {
+    const std::string exercise = fs::path(listed).begin()->string();
+    const bool present = std::any_of(sources.begin(), sources.end(), [&](const fs::path& s) {
+      return s.lexically_relative(exercises).begin()->string() == exercise;
+    });
+    if (!present && r.uncompiledExercise(exercise) == nullptr)
+      r.uncompiled.push_back({exercise, "", "no source file in exercises/" + exercise + "/"});
+  }
+  unsigned stubbed = 0;
+  for (const UncompiledExercise& u : r.uncompiled) {
+    const unsigned bit = exerciseBit(u.exercise);
+    if (bit == 0) {
+      r.output += "\nthe build failed: fix the errors above and save; the viewer rebuilds on its own\n";
+      return r;
+    }
+    stubbed |= bit;
   }
   // The framework's entry files do not change with the student's code: one set of
   // objects per compiler command line, shared by every root.
   fs::path entries = setup_.cache_dir.parent_path() / ("entries-" + std::to_string(std::hash<std::string>{}(common)));
   fs::create_directories(entries, error);
   if (error) entries = objects;
-  for (const fs::path& entry : setup_.entry_sources) compile(entry, entries, entry.stem().string(), false);
-  if (!ok) {
-    r.output += "\nthe build failed: fix the errors above and save; the viewer rebuilds on its own\n";
-    return finish();
+  std::vector<fs::path> link_objects;
+  bool entries_ok = true;
+  for (const fs::path& entry : setup_.entry_sources) {
+    // The table entry with the uncompiled exercises stubbed (framework/module/tables_entry.cpp).
+    const bool stub_tables = stubbed != 0 && entry.filename() == "tables_entry.cpp";
+    const std::string suffix = stub_tables ? ".stubbed-" + std::to_string(stubbed) : "";
+    const fs::path object = entries / (entry.stem().string() + suffix + ".o");
+    link_objects.push_back(object);
+    const std::string define = stub_tables ? " -DSHADELAB_STUBBED_EXERCISES=" + std::to_string(stubbed) + "u" : "";
+    entries_ok = compile(entry, object, false, define) && entries_ok;
   }
-  const std::string partial_module = setup_.module.string() + "." + std::to_string(getpid()) + ".tmp";
+  if (!entries_ok) {
+    r.output += "\nthe framework's module entry files did not compile\n";
+    return r;
+  }
+  for (const auto& [exercise, object] : student_objects)
+    if (r.uncompiledExercise(exercise) == nullptr) link_objects.push_back(object);
+  const std::string partial_module = r.module.string() + "." + std::to_string(getpid()) + ".tmp";
   std::string link = shellQuote(setup_.compiler) + " -shared -o " + shellQuote(partial_module);
-  for (const fs::path& object : object_files) link += " " + shellQuote(object.string());
+  for (const fs::path& object : link_objects) link += " " + shellQuote(object.string());
   const CommandOutput out = runCommand(link);
   r.output += out.output;
   if (out.status != 0) {
     r.output += "\nlinking the module failed\n";
-    return finish();
+    return r;
   }
-  fs::rename(partial_module, setup_.module, error);
+  fs::rename(partial_module, r.module, error);
   if (error) {
     r.output += "cannot move the module into place: " + error.message() + "\n";
-    return finish();
+    return r;
   }
   r.ok = true;
+  for (const UncompiledExercise& u : r.uncompiled)
+    r.output += "\n" + u.exercise + " runs as stubs: " + (u.source.empty() ? u.first_error : u.source + " does not compile") +
+                ". Fix it and save; the viewer rebuilds on its own.\n";
   if (r.output.empty()) r.output = "up to date\n";
-  return finish();
+  return r;
 }
 
 }  // namespace shadelab::viewer

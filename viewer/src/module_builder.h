@@ -9,6 +9,12 @@
 //   direct - any other root (a copy of the exercises, a student's checkout): the
 //            build's module recipe (shadelab/grader/module_recipe.h, the flags CMake
 //            uses), one object per source under a cache folder, then one link.
+//
+// A source that does not compile costs only its own exercise: the module is
+// linked without that exercise's sources, its functions stubbed (they throw
+// NotImplemented, framework/module/tables_entry.cpp), and the viewer shows its
+// scenes' compile error while every other exercise renders. In cmake mode a
+// failed build is redone direct for that.
 #pragma once
 
 #include <chrono>
@@ -27,7 +33,7 @@ struct BuildSetup {
   std::filesystem::path root;       // holds exercises/
   std::filesystem::path build_dir;  // the configured build folder (cmake)
   std::filesystem::path module;     // where the built module appears
-  std::filesystem::path cache_dir;  // objects and the module (direct)
+  std::filesystem::path cache_dir;  // objects and the module (direct, and cmake's per-file fallback)
   std::string compiler;
   std::vector<std::string> flags;
   std::vector<std::filesystem::path> include_dirs;
@@ -58,11 +64,22 @@ class SourceWatcher {
   std::string current_, pending_;
 };
 
+// An exercise linked as stubs: its source did not compile (or it has none).
+struct UncompiledExercise {
+  std::string exercise;     // its folder: "02_lighting"
+  std::string source;       // relative to exercises/: "02_lighting/lighting.cpp"
+  std::string first_error;  // the compiler's first error (grader::firstCompilerError)
+};
+
 struct BuildResult {
-  bool ok = false;
+  bool ok = false;  // a module was linked; some exercises may be stubs (uncompiled)
   std::string output;  // the build's stdout and stderr
   std::filesystem::path module;
+  std::vector<UncompiledExercise> uncompiled;
   double seconds = 0;
+  bool complete() const { return ok && uncompiled.empty(); }
+  // The exercise's entry when it was linked as stubs, else null.
+  const UncompiledExercise* uncompiledExercise(const std::string& exercise) const;
 };
 
 class ModuleBuilder {
@@ -86,6 +103,8 @@ class ModuleBuilder {
 
  private:
   void run();
+  BuildResult buildWithCMake() const;
+  BuildResult buildDirect() const;
   BuildSetup setup_;
   mutable std::mutex mutex_;
   std::thread thread_;

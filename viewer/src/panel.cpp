@@ -49,7 +49,14 @@ void buildSection(const ViewerState& state) {
   if (builder == nullptr) return;
   const auto& last = state.lastBuild();
   if (builder->busy()) ImGui::TextColored(kYellow, "building your code... %.1f s", builder->elapsed());
-  else if (last && last->ok) ImGui::TextColored(kGreen, "build ok (%.1f s)", last->seconds);
+  else if (last && last->complete()) ImGui::TextColored(kGreen, "build ok (%.1f s)", last->seconds);
+  else if (last && last->ok) {
+    ImGui::PushStyleColor(ImGuiCol_Text, kRed);
+    for (const UncompiledExercise& u : last->uncompiled)
+      ImGui::TextWrapped("%s: its scenes show the error, the rest runs",
+                         (u.source.empty() ? u.exercise + " has no source" : u.source + " does not compile").c_str());
+    ImGui::PopStyleColor();
+  }
   else if (last) ImGui::TextColored(kRed, "BUILD FAILED: the compiler's messages are on the left");
   else ImGui::TextColored(kGray, "watching %s", (state.options().root / "exercises").string().c_str());
 }

@@ -377,7 +377,7 @@ int Viewer::run() {
     image_ = imageRectFor(s.loaded ? s.edited.width : 256, s.loaded ? s.edited.height : 256,
                           std::max(1.0f, win_w - kPanelWidth), win_h, o_.scale);
     drawImageArea(state_, textures_, image_, win_h);
-    if (state_.buildFailed()) drawBuildOutput(state_, win_w, win_h);
+    if (state_.showBuildOutput()) drawBuildOutput(state_, win_w, win_h);
     drawPanel(state_, panel_, win_w, win_h);
     handleInput();
     ImGui::Render();

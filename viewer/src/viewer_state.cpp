@@ -256,6 +256,11 @@ const Implementation* ViewerState::shownImplementation() const {
   return show_reference_impl_ && reference_ ? reference_.get() : student_;
 }
 
+const UncompiledExercise* ViewerState::shownSceneUncompiled() const {
+  if (!last_build_ || !last_build_->ok || shownImplementation() != student_ || student_ == nullptr) return nullptr;
+  return last_build_->uncompiledExercise(slot().entry.exercise);
+}
+
 // ---- the module build ----
 
 void ViewerState::requestBuild() {
@@ -287,7 +292,7 @@ void ViewerState::takeBuildResult(BuildResult result) {
 
 bool ViewerState::settled() const {
   if (builder_ && (builder_->busy() || (build_started_ && !last_build_))) return false;
-  if (o_.wait_build_ok && builder_ && !(last_build_ && last_build_->ok)) return false;
+  if (o_.wait_build_ok && builder_ && !(last_build_ && last_build_->complete())) return false;
   if (o_.spin_degrees != 0) return true;
   return !pendingRender();
 }
@@ -296,7 +301,11 @@ bool ViewerState::settled() const {
 
 void ViewerState::renderActual() {
   const Implementation* impl = shownImplementation();
-  if (impl != nullptr) {
+  if (const UncompiledExercise* broken = shownSceneUncompiled()) {
+    // As batch grading says it: the scene's own source did not compile.
+    shown_.actual = {};
+    shown_.actual.error = "compile error: " + broken->first_error;
+  } else if (impl != nullptr) {
     shown_.actual = renderWith(slot().edited, *impl);
     if (shown_.actual.image) timings_.scene_render_ms.push_back(shown_.actual.milliseconds);
   } else {
@@ -404,12 +413,16 @@ nlohmann::json ViewerState::status() const {
     out["scene_error"] = s.load_error;
   }
   json build;
-  if (!builder_) build["state"] = "none";
-  else if (builder_->busy()) build["state"] = "building";
-  else if (!last_build_) build["state"] = build_started_ ? "building" : "idle";
-  else build["state"] = last_build_->ok ? "ok" : "failed";
+  if (builder_ && builder_->busy()) build["state"] = "building";
+  else if (last_build_) build["state"] = !last_build_->ok ? "failed" : last_build_->complete() ? "ok" : "partial";
+  else if (!builder_) build["state"] = "none";
+  else build["state"] = build_started_ ? "building" : "idle";
   if (last_build_) {
     build["ok"] = last_build_->ok;
+    json uncompiled = json::array();
+    for (const UncompiledExercise& u : last_build_->uncompiled)
+      uncompiled.push_back({{"exercise", u.exercise}, {"source", u.source}, {"first_error", u.first_error}});
+    build["uncompiled"] = uncompiled;
     build["output"] = last_build_->output;
     build["seconds"] = last_build_->seconds;
     build["module"] = last_build_->module.string();

@@ -144,6 +144,11 @@ class ViewerState {
   void takeBuildResult(BuildResult result);
   const std::optional<BuildResult>& lastBuild() const { return last_build_; }
   bool buildFailed() const { return last_build_ && !last_build_->ok; }
+  // The shown scene's exercise when your module runs it as stubs (its source
+  // did not compile), else null; the reference implementation has none.
+  const UncompiledExercise* shownSceneUncompiled() const;
+  // The compiler's messages cover the image: nothing linked, or this scene's source is broken.
+  bool showBuildOutput() const { return buildFailed() || shownSceneUncompiled() != nullptr; }
   bool buildBusy() const { return builder_ && builder_->busy(); }
 
   // ---- rendering ----

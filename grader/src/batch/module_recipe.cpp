@@ -31,4 +31,21 @@ const ModuleRecipe& moduleRecipe() {
   return recipe;
 }
 
+std::string firstCompilerError(const std::string& output) {
+  // The student's files are named relative to their folder, system and API
+  // headers by absolute paths: an error in a header (after a broken line
+  // before its #include) is reported only when the student's file has none.
+  std::stringstream lines(output);
+  std::string first_line, first_error;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.find("error:") != std::string::npos) {
+      if (line[0] != '/') return line;
+      if (first_error.empty()) first_error = line;
+    }
+    if (first_line.empty() && !line.empty()) first_line = line;
+  }
+  if (!first_error.empty()) return first_error;
+  return first_line.empty() ? "the compiler failed without a message" : first_line;
+}
+
 }  // namespace shadelab::grader

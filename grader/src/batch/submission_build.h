@@ -47,11 +47,6 @@ struct BuildResult {
   double seconds = 0;
 };
 
-// The first line of a compiler's output that states an error ("file:line:col:
-// error: ..." or "fatal error") in the student's own files, else in any file,
-// else the first non-empty line.
-std::string firstCompilerError(const std::string& output);
-
 // Copies the API headers into config.cache and builds the entry objects, the
 // precompiled header and each exercise's stub there, unless already done. Throws
 // std::runtime_error when the framework itself does not build.

@@ -20,4 +20,10 @@ struct ModuleRecipe {
 
 const ModuleRecipe& moduleRecipe();
 
+// The first line of a compiler's output that states an error ("file:line:col:
+// error: ..." or "fatal error") in the student's own files, else in any file,
+// else the first non-empty line. Batch grading and the viewer name a source
+// that does not compile by it.
+std::string firstCompilerError(const std::string& output);
+
 }  // namespace shadelab::grader
