@@ -4,5 +4,6 @@ set(SHADELAB_EXERCISE_SOURCES
   01_color/color.cpp
   02_lighting/lighting.cpp
   03_texture/texture.cpp
+  04_fog/fog.cpp
   CACHE INTERNAL "The student's sources, relative to exercises/ (batch grading builds the same list)")
 shadelab_add_implementation(shadelab_exercises ${SHADELAB_EXERCISE_SOURCES})

@@ -23,6 +23,7 @@ add_library(shadelab_framework STATIC
   src/pipeline_gl.cpp
   src/pipeline_phong.cpp
   src/pipeline_gouraud.cpp
+  src/mesh_submit.cpp
   src/lighting_setup.cpp
   src/texture_setup.cpp
   src/render.cpp

@@ -2,7 +2,8 @@
 set(SHADELAB_SOLUTION_SOURCES
   01_color/color.cpp
   02_lighting/lighting.cpp
-  03_texture/texture.cpp)
+  03_texture/texture.cpp
+  04_fog/fog.cpp)
 shadelab_add_implementation(shadelab_solutions ${SHADELAB_SOLUTION_SOURCES})
 
 # The same, traced: every declared function it enters is recorded, so that

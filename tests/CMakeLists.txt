@@ -92,10 +92,11 @@ if(TARGET shadelab_solutions)
 endif()
 
 # A hostile implementation for the end-to-end tests (segfault, hang, abort, exit).
-# Only exercise 01 misbehaves; exercises 02 and 03 are the untouched stubs.
+# Only exercise 01 misbehaves; exercises 02 to 04 are the untouched stubs.
 shadelab_add_implementation(hostile_color modules/hostile_color.cpp
   "${PROJECT_SOURCE_DIR}/exercises/02_lighting/lighting.cpp"
-  "${PROJECT_SOURCE_DIR}/exercises/03_texture/texture.cpp")
+  "${PROJECT_SOURCE_DIR}/exercises/03_texture/texture.cpp"
+  "${PROJECT_SOURCE_DIR}/exercises/04_fog/fog.cpp")
 
 # The CLI end to end: run serially, each case renders every scene. A variant
 # or the shade()-only module grades all 169 scenes, public and held-out: about
@@ -111,7 +112,8 @@ shadelab_add_test(cli_tests
 # Exercise-01 functions that crash and hang the unit-test program itself.
 shadelab_add_implementation(hostile_units modules/hostile_units.cpp
   "${PROJECT_SOURCE_DIR}/exercises/02_lighting/lighting.cpp"
-  "${PROJECT_SOURCE_DIR}/exercises/03_texture/texture.cpp")
+  "${PROJECT_SOURCE_DIR}/exercises/03_texture/texture.cpp"
+  "${PROJECT_SOURCE_DIR}/exercises/04_fog/fog.cpp")
 # Modules that hold correct code live in solutions/test_modules/ (instructor
 # only: the student kit leaves solutions/ out, and these tests skip there).
 if(TARGET shadelab_solutions)
@@ -119,28 +121,34 @@ if(TARGET shadelab_solutions)
   # Exercise 02 with only shade() written (what a scene needs, e2e/needs_test.cpp).
   shadelab_add_implementation(shade_only "${_test_modules}/shade_only.cpp"
     "${PROJECT_SOURCE_DIR}/exercises/01_color/color.cpp"
-    "${PROJECT_SOURCE_DIR}/exercises/03_texture/texture.cpp")
+    "${PROJECT_SOURCE_DIR}/exercises/03_texture/texture.cpp"
+  "${PROJECT_SOURCE_DIR}/exercises/04_fog/fog.cpp")
   # The same with a specular that overflows to Inf (e2e/terms_test.cpp).
   shadelab_add_implementation(specular_overflow "${_test_modules}/shade_only.cpp"
     "${PROJECT_SOURCE_DIR}/exercises/01_color/color.cpp"
-    "${PROJECT_SOURCE_DIR}/exercises/03_texture/texture.cpp")
+    "${PROJECT_SOURCE_DIR}/exercises/03_texture/texture.cpp"
+  "${PROJECT_SOURCE_DIR}/exercises/04_fog/fog.cpp")
   target_compile_definitions(specular_overflow PRIVATE SHADELAB_SPECULAR_OVERFLOWS)
   # A legitimate variant: exercise 02 written differently (e2e/variants_test.cpp).
   shadelab_add_implementation(variant_lighting "${_test_modules}/variant_lighting.cpp"
     "${PROJECT_SOURCE_DIR}/solutions/01_color/color.cpp"
-    "${PROJECT_SOURCE_DIR}/solutions/03_texture/texture.cpp")
+    "${PROJECT_SOURCE_DIR}/solutions/03_texture/texture.cpp"
+    "${PROJECT_SOURCE_DIR}/solutions/04_fog/fog.cpp")
   # More of them, each varying one exercise beside the other two solutions.
   foreach(_variant double fma vectors)  # exercise 02
     shadelab_add_implementation(variant_${_variant} "${_test_modules}/variant_${_variant}.cpp"
       "${PROJECT_SOURCE_DIR}/solutions/01_color/color.cpp"
-      "${PROJECT_SOURCE_DIR}/solutions/03_texture/texture.cpp")
+      "${PROJECT_SOURCE_DIR}/solutions/03_texture/texture.cpp"
+    "${PROJECT_SOURCE_DIR}/solutions/04_fog/fog.cpp")
   endforeach()
   shadelab_add_implementation(variant_color "${_test_modules}/variant_color.cpp"
     "${PROJECT_SOURCE_DIR}/solutions/02_lighting/lighting.cpp"
-    "${PROJECT_SOURCE_DIR}/solutions/03_texture/texture.cpp")
+    "${PROJECT_SOURCE_DIR}/solutions/03_texture/texture.cpp"
+    "${PROJECT_SOURCE_DIR}/solutions/04_fog/fog.cpp")
   shadelab_add_implementation(variant_texture "${_test_modules}/variant_texture.cpp"
     "${PROJECT_SOURCE_DIR}/solutions/01_color/color.cpp"
-    "${PROJECT_SOURCE_DIR}/solutions/02_lighting/lighting.cpp")
+    "${PROJECT_SOURCE_DIR}/solutions/02_lighting/lighting.cpp"
+    "${PROJECT_SOURCE_DIR}/solutions/04_fog/fog.cpp")
   add_dependencies(cli_tests shade_only specular_overflow variant_lighting
     variant_double variant_fma variant_vectors variant_color variant_texture)
 endif()
@@ -148,7 +156,8 @@ add_dependencies(cli_tests shadelab hostile_color hostile_units)
 # Exercise-01 functions that forge the unit-test proxy's replies from inside the server.
 shadelab_add_implementation(hostile_replies modules/hostile_replies.cpp
   "${PROJECT_SOURCE_DIR}/exercises/02_lighting/lighting.cpp"
-  "${PROJECT_SOURCE_DIR}/exercises/03_texture/texture.cpp")
+  "${PROJECT_SOURCE_DIR}/exercises/03_texture/texture.cpp"
+  "${PROJECT_SOURCE_DIR}/exercises/04_fog/fog.cpp")
 
 if(TARGET shadelab_solutions)
   # Each case grades every scene, held-out ones included, with one mistake's
@@ -236,14 +245,16 @@ if(TARGET shadelab_solutions)
 endif()
 
 # The hostile corpus (docs/isolation.md): one module per attack, built from
-# modules/hostile.cpp with SHADELAB_HOSTILE_<CASE>; exercises 02 and 03 are the
+# modules/hostile.cpp with SHADELAB_HOSTILE_<CASE>; exercises 02 to 04 are the
 # reference solutions (the stubs in a student kit), compiled once for all.
 if(TARGET shadelab_solutions)
   set(_hostile_rest "${PROJECT_SOURCE_DIR}/solutions/02_lighting/lighting.cpp"
-                    "${PROJECT_SOURCE_DIR}/solutions/03_texture/texture.cpp")
+                    "${PROJECT_SOURCE_DIR}/solutions/03_texture/texture.cpp"
+                    "${PROJECT_SOURCE_DIR}/solutions/04_fog/fog.cpp")
 else()
   set(_hostile_rest "${PROJECT_SOURCE_DIR}/exercises/02_lighting/lighting.cpp"
-                    "${PROJECT_SOURCE_DIR}/exercises/03_texture/texture.cpp")
+                    "${PROJECT_SOURCE_DIR}/exercises/03_texture/texture.cpp"
+                    "${PROJECT_SOURCE_DIR}/exercises/04_fog/fog.cpp")
 endif()
 add_library(hostile_common OBJECT ${_hostile_rest} ${SHADELAB_MODULE_ENTRY_SOURCES})
 target_link_libraries(hostile_common PRIVATE shadelab::api shadelab::warnings)

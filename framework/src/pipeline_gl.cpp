@@ -1,6 +1,7 @@
 // Framework internals: students need not read this.
 #include "framebuffer.h"
 #include "lighting_setup.h"
+#include "mesh_submit.h"
 #include "pipelines.h"
 #include "texture_setup.h"
 
@@ -9,7 +10,7 @@
 namespace shadelab::detail {
 
 namespace {
-void drawObject(const Ex01Table& ex, const Object& object) {
+void drawObject(const GlApi& gl, const Ex01Table& ex, const Object& object) {
   switch (object.draw) {
     case GlDraw::Parallelogram: {
       const float rgb[3] = {object.color.r, object.color.g, object.color.b};
@@ -18,6 +19,7 @@ void drawObject(const Ex01Table& ex, const Object& object) {
     }
     case GlDraw::ColoredMesh3f: ex.drawColoredMesh3f(object.mesh); break;
     case GlDraw::ColoredMesh3ub: ex.drawColoredMesh3ub(object.mesh); break;
+    case GlDraw::Framework: submitMesh(gl, object.mesh); break;  // in the glColor just set
   }
 }
 // A textured object: the student's GL track creates the texture (levels built
@@ -85,6 +87,7 @@ Image renderGlPipeline(const GlApi& gl, const Scene& scene, const Implementation
   if (scene.shade_model == ex01::ShadeModel::Flat) impl.ex01().setShadeModel(ex01::ShadeModel::Flat);
   const Mat4 view = scene.camera.viewMatrix();
   if (scene.background_cube_map) drawBackground(gl, scene, impl.ex03());
+  if (scene.fog) impl.ex04().setFog(*scene.fog);  // after the background: fog is for the objects
   if (scene.lighting) {
     drawLit(gl, withStudentNormals(scene, impl.ex02()), impl, view);
   } else {
@@ -95,7 +98,7 @@ Image renderGlPipeline(const GlApi& gl, const Scene& scene, const Implementation
       if (object.texture)
         drawTextured(gl, object, impl.ex03());
       else
-        drawObject(impl.ex01(), object);
+        drawObject(gl, impl.ex01(), object);
     }
   }
   gl.glFinish();

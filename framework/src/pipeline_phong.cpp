@@ -1,4 +1,5 @@
 // Framework internals: students need not read this.
+#include "fog_apply.h"
 #include "gbuffer.h"
 #include "lighting_setup.h"
 #include "texture_setup.h"
@@ -57,7 +58,8 @@ void forEachRowInParallel(int height, const ShadeRow& shade_row) {
 namespace {
 
 // What the G-buffer sample of one object's pixel becomes: lit by shade() or
-// colored as exercise 01 says, then textured by the student's sampler.
+// colored as exercise 01 says, then textured by the student's sampler, then
+// fogged by the student's fog functions.
 struct PixelShader {
   const Scene& scene;
   const Implementation& impl;
@@ -67,13 +69,18 @@ struct PixelShader {
   const std::vector<Mat4>& eye_to_object;
 
   Color4 operator()(const GBufferSample& s) const {
+    const Color4 color = unfogged(s);
+    return scene.fog ? fogged(impl.ex04(), *scene.fog, s.eye_position, color) : color;
+  }
+
+  Color4 unfogged(const GBufferSample& s) const {
     const Object& object = scene.objects[s.object];
     const auto& texture = textures[s.object];
     Color4 base;
     if (scene.lighting)
       base = impl.ex02().shade({s.eye_position, s.eye_normal, s.front_facing}, object.material, lights,
                                scene.light_model, scene.specular_model);
-    else if (texture)
+    else if (texture || object.draw == GlDraw::Framework)
       base = object.color;  // glColor, as the gl pipeline sets it
     else
       return unlitColor(impl.ex01(), scene, object, g.triangles[s.object][s.triangle], s.weights);

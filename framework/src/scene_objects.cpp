@@ -40,6 +40,10 @@ Object SceneReader::parseObject(const JsonNode& node) const {
   if (auto n = member(node, "transform")) object.transform = parseTransform(*n);
   if (auto n = member(node, "material")) object.material = parseMaterial(*n);
   parseVertexColors(node, object);
+  if (object.draw == GlDraw::Framework && object.vertex_colors != VertexColors::Uniform)
+    fail(firstOf(node, {"colors", "colors_ub"}),
+         name(node) + " has \"draw\": \"framework\", which draws the object in its one \"color\"; "
+                      "remove its per-vertex colors or draw it with \"colored_mesh_3f\"");
   if (auto n = member(node, "texcoords")) parseTexcoords(*n, object);
   if (object.texture && object.mesh.texcoords.empty() && !object.sphere_mapping)
     fail(*member(node, "texture"), name(node) + " has a texture but its mesh (" + object.mesh_description +

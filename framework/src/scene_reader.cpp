@@ -90,7 +90,8 @@ Scene SceneReader::load() const {
   }
   checkNoDuplicateKeys();
   checkKeys(root, {"title", "description", "size", "pipeline", "shade_model", "specular_model", "background",
-                   "background_cube_map", "camera", "objects", "lighting", "lights", "light_model", "grading"});
+                   "background_cube_map", "camera", "objects", "lighting", "lights", "light_model", "fog",
+                   "grading"});
 
   Scene scene;
   scene.file = file();
@@ -136,10 +137,12 @@ Scene SceneReader::load() const {
   }
   scene.lighting = lights.has_value();
   if (auto n = member(root, "lighting")) scene.lighting = boolean(*n);
-  if (scene.pipeline == Pipeline::Gouraud && !scene.lighting) {
+  if (auto n = member(root, "fog")) scene.fog = parseFog(*n);
+  if (scene.pipeline == Pipeline::Gouraud && !scene.lighting && !scene.fog) {
     fail(*member(root, "pipeline"),
-         "the gouraud pipeline shades every vertex with your shade() (exercise 02), so the scene needs "
-         "\"lights\"; an unlit scene uses \"gl\" or \"phong\"");
+         "the gouraud pipeline shades every vertex with your shade() (exercise 02) or fogs it with your fog "
+         "functions (exercise 04), so the scene needs \"lights\" or \"fog\"; an unlit scene without fog uses "
+         "\"gl\" or \"phong\"");
   }
   if (auto n = member(root, "light_model")) scene.light_model = parseLightModel(*n);
   if (auto n = member(root, "grading")) scene.grading = section(*n);
@@ -158,6 +161,19 @@ void SceneReader::checkPipelineNeeds(const JsonNode& root, const Scene& scene) c
       fail(*member(object, "texcoords"), "\"texcoords\": \"sphere\" maps every pixel with your sphereMapping, "
                                          "so it needs \"pipeline\": \"phong\"");
   }
+}
+
+// GL_FOG's state; glFog rejects a negative density (docs/scenes.md, "Fog").
+ex04::Fog SceneReader::parseFog(const JsonNode& node) const {
+  expectObject(node, "{\"mode\": \"linear\", \"start\": 2, \"end\": 10, \"color\": [0.5, 0.5, 0.5]}");
+  checkKeys(node, {"mode", "density", "start", "end", "color"});
+  ex04::Fog fog;
+  if (auto n = member(node, "mode")) fog.mode = choice(*n, scene_names::kFogModes);
+  if (auto n = member(node, "density")) fog.density = floatIn(*n, 0, 1e6f, "[0, 1e6]" + kGlInvalid);
+  if (auto n = member(node, "start")) fog.start = floatIn(*n, -1e6f, 1e6f, "[-1e6, 1e6]");
+  if (auto n = member(node, "end")) fog.end = floatIn(*n, -1e6f, 1e6f, "[-1e6, 1e6]");
+  if (auto n = member(node, "color")) fog.color = color(*n);
+  return fog;
 }
 
 Camera SceneReader::parseCamera(const JsonNode& node, float aspect) const {

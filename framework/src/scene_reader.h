@@ -49,6 +49,7 @@ class SceneReader : public JsonReader {
   Material parseMaterial(const JsonNode& node) const;
   Light parseLight(const JsonNode& node, std::size_t index) const;
   LightModel parseLightModel(const JsonNode& node) const;
+  ex04::Fog parseFog(const JsonNode& node) const;
   TextureSpec parseTexture(const JsonNode& node) const;
   void parseCubeMap(const JsonNode& node, Scene& scene) const;
 

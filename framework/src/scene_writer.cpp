@@ -235,6 +235,12 @@ Json lightModel(const LightModel& m) {
   return out;
 }
 
+// Every field, default or not: a fog block is short and reads better whole.
+Json fog(const ex04::Fog& f) {
+  return {{"mode", name(names::kFogModes, f.mode)}, {"density", f.density}, {"start", f.start}, {"end", f.end},
+          {"color", color(f.color)}};
+}
+
 }  // namespace
 
 Json sceneJson(const Scene& scene, const fs::path& output_file) {
@@ -265,6 +271,7 @@ Json sceneJson(const Scene& scene, const fs::path& output_file) {
     for (std::size_t i = 0; i < scene.lights.size(); ++i) lights.push_back(light(scene.lights[i], i));
   }
   if (Json m = lightModel(scene.light_model); !m.empty()) out["light_model"] = std::move(m);
+  if (scene.fog) out["fog"] = fog(*scene.fog);
   if (scene.grading) out["grading"] = Json::parse(scene.grading->value().dump());
   return out;
 }

@@ -28,7 +28,7 @@ trap stop EXIT
 
 # A class: the solutions' sources twice (distinct hashes) and the stubs.
 for id in alice bob carol; do
-  for source in 01_color/color.cpp 02_lighting/lighting.cpp 03_texture/texture.cpp; do
+  for source in 01_color/color.cpp 02_lighting/lighting.cpp 03_texture/texture.cpp 04_fog/fog.cpp; do
     mkdir -p "$tmp/class/$id/exercises/$(dirname "$source")"
     if [[ $id == carol ]]; then cp "$root/exercises/$source" "$tmp/class/$id/exercises/$source"
     else { echo "// $id"; cat "$root/solutions/$source"; } >"$tmp/class/$id/exercises/$source"; fi

@@ -34,7 +34,7 @@ void writeText(const fs::path& file, const std::string& text) {
 // A student's exercises/ folder: the solutions' sources as they are (each
 // stands alone), each file optionally with lines put in front.
 fs::path solutionsCopy(const fs::path& into, const std::map<std::string, std::string>& prefix = {}) {
-  for (const char* file : {"01_color/color.cpp", "02_lighting/lighting.cpp", "03_texture/texture.cpp"}) {
+  for (const char* file : {"01_color/color.cpp", "02_lighting/lighting.cpp", "03_texture/texture.cpp", "04_fog/fog.cpp"}) {
     const auto it = prefix.find(file);
     writeText(into / "exercises" / file, (it == prefix.end() ? "" : it->second) + readText(kRoot / "solutions" / file));
   }
@@ -100,7 +100,8 @@ TEST(Batch, ClassOfGoodStubBuggyBrokenAndCheatingSubmissions) {
   solutionsCopy(subs / "alice");
   // The stubs, as an archive.
   ASSERT_EQ(run("cd " + kRoot.string() + " && tar czf " + (subs / "bob.tar.gz").string() +
-                " exercises/01_color/color.cpp exercises/02_lighting/lighting.cpp exercises/03_texture/texture.cpp"),
+                " exercises/01_color/color.cpp exercises/02_lighting/lighting.cpp exercises/03_texture/texture.cpp "
+                "exercises/04_fog/fog.cpp"),
             0);
   // Three buggy solutions: one known mistake each.
   for (const char* m : {"WrongProvokingVertex", "NoNlGate", "FlippedV"})
@@ -199,7 +200,8 @@ TEST(Batch, KilledAtARandomMomentAndRerunGivesTheSameGradebook) {
   const fs::path dir = tempDir("batch-kill"), subs = dir / "submissions";
   for (const char* id : {"s1", "s2", "s3", "s4"}) solutionsCopy(subs / id);
   ASSERT_EQ(run("cd " + kRoot.string() + " && tar czf " + (subs / "s5.tar.gz").string() +
-                " exercises/01_color/color.cpp exercises/02_lighting/lighting.cpp exercises/03_texture/texture.cpp"),
+                " exercises/01_color/color.cpp exercises/02_lighting/lighting.cpp exercises/03_texture/texture.cpp "
+                "exercises/04_fog/fog.cpp"),
             0);
   const std::string args = " --no-unit-tests" + kScenes;
   ASSERT_EQ(runShadelab("batch " + subs.string() + " --out " + (dir / "whole").string() + args).exit_code, 0);

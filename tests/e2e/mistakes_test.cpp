@@ -338,7 +338,7 @@ TEST(Mistakes, CubeMapFacesInReverseFailsOnlyGlCubeBackgrounds) {
 std::set<std::string> mistakesInSolutions() {
   std::set<std::string> names;
   const std::regex call(R"re(mistake\("(\w*)"\))re");
-  for (const char* file : {"01_color/color.cpp", "02_lighting/lighting.cpp", "03_texture/texture.cpp"}) {
+  for (const char* file : {"01_color/color.cpp", "02_lighting/lighting.cpp", "03_texture/texture.cpp", "04_fog/fog.cpp"}) {
     std::ifstream in(fs::path(SHADELAB_SOURCE_ROOT) / "solutions" / file);
     const std::string text(std::istreambuf_iterator<char>(in), {});
     for (std::sregex_iterator it(text.begin(), text.end(), call), end; it != end; ++it) names.insert((*it)[1].str());

@@ -63,13 +63,13 @@ grade() {
 }
 
 grade solutions "$root/solutions/01_color/color.cpp" "$root/solutions/02_lighting/lighting.cpp" \
-  "$root/solutions/03_texture/texture.cpp"
+  "$root/solutions/03_texture/texture.cpp" "$root/solutions/04_fog/fog.cpp"
 grade stubs "$root/exercises/01_color/color.cpp" "$root/exercises/02_lighting/lighting.cpp" \
-  "$root/exercises/03_texture/texture.cpp"
+  "$root/exercises/03_texture/texture.cpp" "$root/exercises/04_fog/fog.cpp"
 grade hostile "$here/hostile_color.cpp"
 # A zip of the student's exercises/ folder, uploaded as it is.
 mkdir -p "$tmp/upload/exercises"
-for source in 01_color/color.cpp 02_lighting/lighting.cpp 03_texture/texture.cpp; do
+for source in 01_color/color.cpp 02_lighting/lighting.cpp 03_texture/texture.cpp 04_fog/fog.cpp; do
   mkdir -p "$tmp/upload/exercises/$(dirname "$source")"
   cp "$root/solutions/$source" "$tmp/upload/exercises/$source"
 done

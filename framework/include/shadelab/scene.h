@@ -6,6 +6,7 @@
 #include "shadelab/api/ex01_color.h"
 #include "shadelab/api/ex02_lighting.h"
 #include "shadelab/api/ex03_texture.h"
+#include "shadelab/api/ex04_fog.h"
 #include "shadelab/api/lighting_types.h"
 #include "shadelab/api/mesh.h"
 #include "shadelab/json_reader.h"
@@ -56,6 +57,8 @@ enum class GlDraw {
   Parallelogram,   // ex01::drawParallelogram(object color)
   ColoredMesh3f,   // ex01::drawColoredMesh3f(mesh)
   ColoredMesh3ub,  // ex01::drawColoredMesh3ub(mesh)
+  Framework,       // the framework draws the mesh in the object's one color, in every
+                   // pipeline: a scene that grades none of exercise 01 (e.g. fog) needs none of it
 };
 
 // Where a lit object's vertex normals come from.
@@ -147,6 +150,7 @@ struct Scene {
   bool lighting = false;
   std::vector<Light> lights;  // at most 8, in GL_LIGHT0.. order
   LightModel light_model;
+  std::optional<ex04::Fog> fog;  // GL_FOG enabled with this state; absent: disabled (GL's default)
   // The file's "grading" as written, with its place in the file: the grader reads
   // it (shadelab/grader/tolerance.h), the writer writes it back. Absent when not given.
   std::optional<JsonSection> grading;

@@ -23,7 +23,10 @@ inline constexpr EnumName<Camera::Projection> kProjections[] = {
     {"orthographic", Camera::Projection::Orthographic}, {"perspective", Camera::Projection::Perspective}};
 inline constexpr EnumName<GlDraw> kDraws[] = {{"parallelogram", GlDraw::Parallelogram},
                                               {"colored_mesh_3f", GlDraw::ColoredMesh3f},
-                                              {"colored_mesh_3ub", GlDraw::ColoredMesh3ub}};
+                                              {"colored_mesh_3ub", GlDraw::ColoredMesh3ub},
+                                              {"framework", GlDraw::Framework}};
+inline constexpr EnumName<ex04::FogMode> kFogModes[] = {
+    {"linear", ex04::FogMode::Linear}, {"exp", ex04::FogMode::Exp}, {"exp2", ex04::FogMode::Exp2}};
 inline constexpr EnumName<NormalSource> kNormals[] = {
     {"mesh", NormalSource::Mesh}, {"face", NormalSource::Face}, {"smooth", NormalSource::Smooth}};
 inline constexpr EnumName<MeshSpec::Kind> kMeshKinds[] = {

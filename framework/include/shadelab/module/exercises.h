@@ -8,6 +8,7 @@
 #include "shadelab/module/ex01_table.h"
 #include "shadelab/module/ex02_table.h"
 #include "shadelab/module/ex03_table.h"
+#include "shadelab/module/ex04_table.h"
 
 #include <cstddef>
 
@@ -20,4 +21,5 @@ inline constexpr std::size_t kMaxExercises = 16, kMaxFunctionsPerExercise = 64;
 #define SHADELAB_EXERCISES(X)                            \
   X(1, ex01, Ex01Table, SHADELAB_EX01_FUNCTIONS)         \
   X(2, ex02, Ex02Table, SHADELAB_EX02_FUNCTIONS)         \
-  X(3, ex03, Ex03Table, SHADELAB_EX03_FUNCTIONS)
+  X(3, ex03, Ex03Table, SHADELAB_EX03_FUNCTIONS)         \
+  X(4, ex04, Ex04Table, SHADELAB_EX04_FUNCTIONS)

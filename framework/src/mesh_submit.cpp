@@ -1,0 +1,28 @@
+// Framework internals: students need not read this.
+#include "mesh_submit.h"
+
+namespace shadelab::detail {
+
+namespace {
+
+GLenum beginMode(PrimitiveKind kind) {
+  switch (kind) {
+    case PrimitiveKind::Triangles: return GL_TRIANGLES;
+    case PrimitiveKind::Quads: return GL_QUADS;
+    case PrimitiveKind::Polygon: return GL_POLYGON;
+  }
+  return GL_TRIANGLES;
+}
+
+}  // namespace
+
+void submitMesh(const GlApi& gl, const Mesh& mesh, const std::vector<Color4>* colors) {
+  gl.glBegin(beginMode(mesh.primitive));
+  for (std::uint32_t i : mesh.indices) {
+    if (colors != nullptr) gl.glColor4fv(&(*colors)[i][0]);
+    gl.glVertex3fv(&mesh.positions[i][0]);
+  }
+  gl.glEnd();
+}
+
+}  // namespace shadelab::detail

@@ -1,0 +1,18 @@
+// Framework internals: students need not read this.
+// The framework drawing a mesh itself through its own GL pointers (never plain
+// gl*, docs/architecture.md §2): the gouraud pipeline's per-vertex colors, and
+// objects with "draw": "framework" in the gl pipeline.
+#pragma once
+
+#include "shadelab/api/mesh.h"
+#include "shadelab/gl_api.h"
+
+#include <vector>
+
+namespace shadelab::detail {
+
+// One glBegin/glEnd in the mesh's primitive mode, visiting mesh.indices in order;
+// each vertex with its colors[i] when `colors` is given, else in the current color.
+void submitMesh(const GlApi& gl, const Mesh& mesh, const std::vector<Color4>* colors = nullptr);
+
+}  // namespace shadelab::detail
