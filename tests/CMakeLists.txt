@@ -87,6 +87,11 @@ shadelab_add_unit_test(ex03_unit_tests
   exercises/ex03_texture/texture_environment_test.cpp
   exercises/ex03_texture/cube_map_face_test.cpp
   exercises/ex03_texture/gl_track_test.cpp)
+shadelab_add_unit_test(ex04_unit_tests
+  exercises/ex04_fog/fog_coordinate_test.cpp
+  exercises/ex04_fog/fog_factor_test.cpp
+  exercises/ex04_fog/apply_fog_test.cpp
+  exercises/ex04_fog/gl_track_test.cpp)
 if(TARGET shadelab_solutions)
   add_dependencies(implementation_tests shadelab_solutions)
 endif()

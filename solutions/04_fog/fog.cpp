@@ -44,7 +44,6 @@ float fogFactor(const Fog& fog, float c) {
       // Mesa's multiplier of c, -1 / (end - start), is 1 when end == start.
       const float span = fog.end - fog.start;
       f = span == 0 ? c - fog.end : (fog.end - c) / span;
-      if (mistake("FogLinearReversed")) f = (c - fog.start) / span;  // the fog's share, not the object's
       break;
     }
     case FogMode::Exp: f = std::exp(-fog.density * c); break;
@@ -66,7 +65,7 @@ Color4 applyFog(const Color4& color, const Color4& fog_color, float f) {
 
 void setFog(const Fog& fog) {
   glEnable(GL_FOG);
-  glFogi(GL_FOG_MODE, mistake("FogModeNotSet") ? GL_EXP : glMode(fog.mode));
+  if (!mistake("FogModeNotSet")) glFogi(GL_FOG_MODE, glMode(fog.mode));  // GL's default is GL_EXP
   glFogf(GL_FOG_DENSITY, fog.density);
   glFogf(GL_FOG_START, fog.start);
   glFogf(GL_FOG_END, fog.end);

@@ -2,6 +2,7 @@
 // solution file, docs/mistakes.md) must fail the scenes that bug affects and
 // pass every other one.
 #include "cli_support.h"
+#include "shadelab/module/exercises.h"
 #include "shadelab/scene.h"
 
 #include <algorithm>
@@ -13,6 +14,12 @@
 using namespace e2e;
 
 namespace {
+
+// How many exercises there are (shadelab/module/exercises.h): a mistake can show
+// in its own exercise's scenes and in any later one's.
+#define SHADELAB_COUNT_EXERCISE(number, ns, Table, FUNCTIONS) +1
+constexpr int kExercises = 0 SHADELAB_EXERCISES(SHADELAB_COUNT_EXERCISE);
+#undef SHADELAB_COUNT_EXERCISE
 
 struct Graded {
   std::set<std::string> failing, passing, failing_public;
@@ -34,7 +41,7 @@ Graded gradeMistake(const std::string& mistake) {
   // A scene of an earlier exercise calls none of this exercise's functions
   // (an exercise builds on the ones before it), so the bug cannot show there.
   std::string scenes;
-  for (int e = exercise; e <= 3; ++e) scenes += " --scenes '0" + std::to_string(e) + "_*'";
+  for (int e = exercise; e <= kExercises; ++e) scenes += " --scenes '0" + std::to_string(e) + "_*'";
   const fs::path json = tempDir(mistake) / "grade.json";
   const CommandResult run = runShadelab("grade --held-out --unit-tests" + scenes + " --impl " +
                                         moduleFile("shadelab_mistake_" + mistake).string() + " --json " + json.string());
@@ -286,6 +293,27 @@ bool litByGl(const shadelab::Scene& s) { return drawnByGl(s) && s.lighting; }
 bool texturedByGl(const shadelab::Scene& s) { return drawnByGl(s) && any(s, [](const auto& o) { return o.texture.has_value(); }); }
 }  // namespace
 
+// Fog computed by the student's EX4.1-EX4.3 (per pixel or per vertex), or set with glFog (EX4.4).
+bool fogsInCpp(const shadelab::Scene& s) { return s.fog && s.pipeline != shadelab::Pipeline::Gl; }
+bool fogsInCppWith(const shadelab::Scene& s, shadelab::ex04::FogMode mode) { return fogsInCpp(s) && s.fog->mode == mode; }
+
+TEST(Mistakes, FogCoordinateRadialFailsOnlyCppFogScenes) { expectFailsExactlyWhere("FogCoordinateRadial", fogsInCpp); }
+TEST(Mistakes, FogExp2NotSquaredFailsOnlyCppExp2Fog) {
+  expectFailsExactlyWhere("FogExp2NotSquared",
+                          [](const auto& s) { return fogsInCppWith(s, shadelab::ex04::FogMode::Exp2); });
+}
+TEST(Mistakes, FogFactorNotClampedFailsOnlyCppLinearFog) {
+  // exp and exp2 stay within [0, 1] by themselves; only linear fog overshoots.
+  expectFailsExactlyWhere("FogFactorNotClamped",
+                          [](const auto& s) { return fogsInCppWith(s, shadelab::ex04::FogMode::Linear); });
+}
+TEST(Mistakes, FogBlendSwappedFailsOnlyCppFogScenes) { expectFailsExactlyWhere("FogBlendSwapped", fogsInCpp); }
+TEST(Mistakes, FogModeNotSetFailsOnlyGlFogThatIsNotExp) {
+  expectFailsExactlyWhere("FogModeNotSet", [](const auto& s) {
+    return drawnByGl(s) && s.fog && s.fog->mode != shadelab::ex04::FogMode::Exp;
+  });
+}
+
 TEST(Mistakes, ParallelogramVerticesCrossedFailsOnlyGlParallelograms) {
   expectFailsExactlyWhere("ParallelogramVerticesCrossed",
                           [](const auto& s) { return unlitGl(s, shadelab::GlDraw::Parallelogram); });
@@ -370,7 +398,7 @@ TEST(Mistakes, CatalogueSolutionsModulesAndTestsAgree) {
   }
   EXPECT_EQ(in_solutions, std::set<std::string>(in_json.begin(), in_json.end()))
       << "the solutions' mistake(\"Name\") tests and mistakes.json name different mistakes";
-  EXPECT_GE(in_json.size(), 41u);
+  EXPECT_GE(in_json.size(), 46u);
 
   const std::set<std::string> names(in_json.begin(), in_json.end());
   for (const auto& file : fs::directory_iterator(fs::path(SHADELAB_BUILD_DIR) / "modules")) {
