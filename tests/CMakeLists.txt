@@ -181,6 +181,7 @@ shadelab_add_test(oracle_tests
   oracle/ex01_oracle_test.cpp
   oracle/ex02_oracle_test.cpp
   oracle/ex03_oracle_test.cpp
+  oracle/ex04_oracle_test.cpp
   LABELS oracle
   LIBS shadelab::grader)
 add_dependencies(oracle_tests shadelab_exercises)
