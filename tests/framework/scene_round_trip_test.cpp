@@ -152,6 +152,14 @@ std::vector<std::string> differences(const Scene& a, const Scene& b) {
   d.field("light_model.ambient", a.light_model.ambient, b.light_model.ambient);
   d.field("light_model.local_viewer", a.light_model.local_viewer, b.light_model.local_viewer);
   d.field("light_model.two_side", a.light_model.two_side, b.light_model.two_side);
+  d.field("fog", a.fog.has_value(), b.fog.has_value());
+  if (a.fog && b.fog) {
+    d.field("fog.mode", a.fog->mode, b.fog->mode);
+    d.field("fog.density", a.fog->density, b.fog->density);
+    d.field("fog.start", a.fog->start, b.fog->start);
+    d.field("fog.end", a.fog->end, b.fog->end);
+    d.field("fog.color", a.fog->color, b.fog->color);
+  }
   d.field("grading", a.grading.has_value(), b.grading.has_value());
   if (a.grading && b.grading) d.field("grading (as written)", a.grading->value(), b.grading->value());
   return d.names();
@@ -248,7 +256,8 @@ constexpr const char* kEveryKey = R"({
      "texcoords": "sphere"},
     {"mesh": {"kind": "polygon", "sides": 5}}, {"mesh": {"kind": "cube"}},
     {"draw": "parallelogram", "color": [1, 0, 0]},
-    {"mesh": {"kind": "obj", "file": "tri.obj"}}
+    {"mesh": {"kind": "obj", "file": "tri.obj"}},
+    {"mesh": {"kind": "cube"}, "draw": "framework", "color": [0.5, 0.25, 1]}
   ],
   "lighting": false,
   "lights": [{"kind": "spot", "position": [1, 2, 3, 1], "ambient": [0.1, 0.1, 0.1], "diffuse": [0.5, 0.5, 0.5],
@@ -256,6 +265,7 @@ constexpr const char* kEveryKey = R"({
               "spot_cutoff": 45, "attenuation": [1, 0.5, 0.25]},
              {"position": [0, 1, 0, 0], "diffuse": [1, 1, 1]}],
   "light_model": {"ambient": [0.3, 0.3, 0.3], "local_viewer": true, "two_side": true},
+  "fog": {"mode": "linear", "density": 0.5, "start": 2, "end": 9, "color": [0.1, 0.2, 0.3, 0.4]},
   "grading": {"points": 2, "tolerance": {"channel_threshold": 2, "max_rmse": 4, "why": "w"}}
 })";
 
@@ -288,6 +298,8 @@ TEST_F(SceneRoundTripFiles, TheComparisonSeesEachChangedField) {
   EXPECT_EQ(changed([](Scene& s) { s.objects[0].texture->image.rgba[0] ^= 1; }), "objects[0].texture.image.rgba");
   EXPECT_EQ(changed([](Scene& s) { s.lights[0].quadratic_attenuation = 0; }), "lights[0].attenuation");
   EXPECT_EQ(changed([](Scene& s) { s.light_model.two_side = false; }), "light_model.two_side");
+  EXPECT_EQ(changed([](Scene& s) { s.fog->end = 8; }), "fog.end");
+  EXPECT_EQ(changed([](Scene& s) { s.fog.reset(); }), "fog");
   EXPECT_EQ(changed([](Scene& s) { s.background_cube_map_images[2].cells = 8; }), "background_cube_map[2].cells");
   EXPECT_EQ(changed([](Scene& s) { s.grading.reset(); }), "grading");
 }

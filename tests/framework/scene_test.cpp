@@ -436,6 +436,42 @@ TEST_F(SceneLoader, AcceptsGlRangeEdges) {
 
 // ---- errors ---------------------------------------------------------------------
 
+// ---- fog (exercise 04) ------------------------------------------------------------
+
+TEST_F(SceneLoader, ParsesFogWithGlDefaults) {
+  const Scene none = load("{}");
+  EXPECT_FALSE(none.fog.has_value()) << "no \"fog\": GL_FOG disabled";
+  const Scene defaults = load("{\"fog\": {}}");
+  ASSERT_TRUE(defaults.fog.has_value());
+  EXPECT_EQ(defaults.fog->mode, ex04::FogMode::Exp);
+  EXPECT_EQ(defaults.fog->density, 1.0f);
+  EXPECT_EQ(defaults.fog->start, 0.0f);
+  EXPECT_EQ(defaults.fog->end, 1.0f);
+  EXPECT_EQ(defaults.fog->color, Color4(0, 0, 0, 0));
+  const Scene linear =
+      load(R"({"fog": {"mode": "linear", "start": 20, "end": 2, "color": [0.5, 0.6, 0.7]}})");
+  EXPECT_EQ(linear.fog->mode, ex04::FogMode::Linear);
+  EXPECT_EQ(linear.fog->start, 20.0f) << "start beyond end is allowed (fog near the eye)";
+  EXPECT_EQ(linear.fog->color, Color4(0.5f, 0.6f, 0.7f, 1));
+}
+
+TEST_F(SceneLoader, RejectsBadFog) {
+  expectError("{\n  \"fog\": {\"mode\": \"exp3\"}\n}", 2, 19, {"\"exp3\"", "\"exp2\""});
+  expectError("{\n  \"fog\": {\"density\": -1}\n}", 2, 22, {"density", "GL_INVALID_VALUE"});
+  expectError("{\n  \"fog\": {\"far\": 3}\n}", 2, 11, {"unknown key \"far\""});
+  expectError("{\n  \"fog\": [1]\n}", 2, 10, {"\"mode\""});
+}
+
+TEST_F(SceneLoader, FrameworkDrawIsOneColorAndGouraudNeedsLightsOrFog) {
+  const Scene s = load(withObject(R"("mesh": {"kind": "cube"}, "draw": "framework", "color": [1, 0, 0])"));
+  EXPECT_EQ(s.objects[0].draw, GlDraw::Framework);
+  expectError("{\"objects\": [{\"mesh\": {\"kind\": \"triangle\"}, \"draw\": \"framework\",\n"
+              "  \"colors\": [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}]}",
+              2, 13, {"\"framework\"", "one \"color\""});
+  expectError("{\n  \"pipeline\": \"gouraud\"\n}", 2, 15, {"\"lights\" or \"fog\""});
+  EXPECT_TRUE(load(R"({"pipeline": "gouraud", "fog": {}})").fog.has_value());
+}
+
 TEST_F(SceneLoader, RejectsBadJsonSyntax) {
   expectError("{\n  \"title\": \"x\",\n  \"size\": [256, 256],\n}\n", 4, 1, {"invalid JSON", "comma"});
   expectError("{\n  \"title\": \"x\"\n  \"size\": [256, 256]\n}\n", 3, 3, {"invalid JSON"});
