@@ -46,4 +46,4 @@ endif()
 include(cmake/TestTargets.cmake)
 shadelab_split_test_targets(shadelab_tests
   DIRECTORIES tests bench
-  GRADING ex01_unit_tests ex02_unit_tests ex03_unit_tests)
+  GRADING ex01_unit_tests ex02_unit_tests ex03_unit_tests ex04_unit_tests)

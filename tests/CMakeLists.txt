@@ -154,8 +154,12 @@ if(TARGET shadelab_solutions)
     "${PROJECT_SOURCE_DIR}/solutions/01_color/color.cpp"
     "${PROJECT_SOURCE_DIR}/solutions/02_lighting/lighting.cpp"
     "${PROJECT_SOURCE_DIR}/solutions/04_fog/fog.cpp")
+  shadelab_add_implementation(variant_fog "${_test_modules}/variant_fog.cpp"
+    "${PROJECT_SOURCE_DIR}/solutions/01_color/color.cpp"
+    "${PROJECT_SOURCE_DIR}/solutions/02_lighting/lighting.cpp"
+    "${PROJECT_SOURCE_DIR}/solutions/03_texture/texture.cpp")
   add_dependencies(cli_tests shade_only specular_overflow variant_lighting
-    variant_double variant_fma variant_vectors variant_color variant_texture)
+    variant_double variant_fma variant_vectors variant_color variant_texture variant_fog)
 endif()
 add_dependencies(cli_tests shadelab hostile_color hostile_units)
 # Exercise-01 functions that forge the unit-test proxy's replies from inside the server.
@@ -316,7 +320,8 @@ if(TARGET shadelab_solutions)
     LABELS e2e
     TIMEOUT 600
     LIBS shadelab::framework)
-  add_dependencies(batch_tests shadelab shadelab_exercises ex01_unit_tests ex02_unit_tests ex03_unit_tests)
+  add_dependencies(batch_tests shadelab shadelab_exercises ex01_unit_tests ex02_unit_tests ex03_unit_tests
+    ex04_unit_tests)
 endif()
 
 # The student kit (shadelab kit) builds and passes its own tests on its own.

@@ -144,7 +144,9 @@ TEST(Batch, ClassOfGoodStubBuggyBrokenAndCheatingSubmissions) {
   for (const auto& scene : carol_results["scenes"]) {
     const bool in_02 = scene["id"].get<std::string>().rfind("02_lighting/", 0) == 0;
     EXPECT_EQ(scene["status"] == "compile error", in_02) << scene.dump();
-    if (in_02) EXPECT_NE(scene["message"].get<std::string>().find("lighting.cpp:"), std::string::npos) << scene.dump();
+    if (in_02) {
+      EXPECT_NE(scene["message"].get<std::string>().find("lighting.cpp:"), std::string::npos) << scene.dump();
+    }
   }
   EXPECT_NE(readText(out / "students/carol/compile.log").find("error"), std::string::npos)
       << "the compiler's own words are kept for the student";

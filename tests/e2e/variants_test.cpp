@@ -40,3 +40,5 @@ TEST(Variants, ExerciseTwoAlongOtherVectorsAndSumOrdersScoresFullMarks) { expect
 TEST(Variants, ExerciseOneRewrittenScoresFullMarks) { expectFullMarks("variant_color"); }
 
 TEST(Variants, ExerciseThreeRewrittenScoresFullMarks) { expectFullMarks("variant_texture"); }
+
+TEST(Variants, ExerciseFourAsMesaComputesItScoresFullMarks) { expectFullMarks("variant_fog"); }

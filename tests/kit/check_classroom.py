@@ -38,8 +38,11 @@ with tempfile.TemporaryDirectory() as tmp:
     graders = [s for s in steps if s.get("uses", "").startswith("classroom-resources/autograding-command-grader@")]
     reporter = [s for s in steps if s.get("uses", "").startswith("classroom-resources/autograding-grading-reporter@")]
     summary = [s for s in steps if "--summary" in s.get("run", "")]
-    if len(graders) != 3 or len(reporter) != 1 or len(summary) != 1:
-        fail(f"expected 3 graders, a reporter and a summary step: {steps}")
+    # One grader per exercise folder (01_color, ...).
+    folders = sorted(d for d in os.listdir(os.path.join(root, "exercises"))
+                     if d[:2].isdigit() and os.path.isdir(os.path.join(root, "exercises", d)))
+    if len(graders) != len(folders) or len(reporter) != 1 or len(summary) != 1:
+        fail(f"expected {len(folders)} graders (one per exercise), a reporter and a summary step: {steps}")
     ids = [s["id"] for s in graders]
     if reporter[0]["with"]["runners"].split(",") != ids:
         fail("the reporter's runners are not the graders' ids")
