@@ -386,7 +386,7 @@ TEST(Mistakes, CatalogueSolutionsModulesAndTestsAgree) {
   const auto catalogue = nlohmann::ordered_json::parse(in);
   ASSERT_TRUE(catalogue.is_object());
   std::vector<std::string> in_json;
-  const std::regex tag(R"(EX[1-3]\.[0-9]+)");
+  const std::regex tag(R"(EX[0-9]+\.[0-9]+)");
   for (const auto& [name, entry] : catalogue.items()) {
     in_json.push_back(name);
     for (const char* field : {"summary", "hint"}) {
