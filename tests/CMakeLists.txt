@@ -175,7 +175,7 @@ if(TARGET shadelab_solutions)
     e2e/mistakes_test.cpp
     TIMEOUT 300
     LABELS e2e
-    LIBS shadelab::framework)
+    LIBS shadelab::framework shadelab::module_recipe)
   add_dependencies(mistakes_tests shadelab
     shadelab_mistake_NoNlGate shadelab_mistake_ReflectSignFlipped shadelab_mistake_NormalMatrixNotInverse)
   add_dependencies(mistakes_tests shadelab_mistakes)  # every module solutions/mistakes.json names
@@ -319,7 +319,7 @@ if(TARGET shadelab_solutions)
     e2e/batch_test.cpp
     LABELS e2e
     TIMEOUT 600
-    LIBS shadelab::framework)
+    LIBS shadelab::framework shadelab::module_recipe)
   add_dependencies(batch_tests shadelab shadelab_exercises ex01_unit_tests ex02_unit_tests ex03_unit_tests
     ex04_unit_tests)
 endif()

@@ -3,6 +3,7 @@
 // syntax error, a copy-the-solutions cheat, the hostile corpus), graded on
 // exercise 01's scenes and the unit tests to keep the test short.
 #include "cli_support.h"
+#include "exercise_sources.h"
 
 #include <signal.h>
 #include <sys/stat.h>
@@ -34,11 +35,18 @@ void writeText(const fs::path& file, const std::string& text) {
 // A student's exercises/ folder: the solutions' sources as they are (each
 // stands alone), each file optionally with lines put in front.
 fs::path solutionsCopy(const fs::path& into, const std::map<std::string, std::string>& prefix = {}) {
-  for (const char* file : {"01_color/color.cpp", "02_lighting/lighting.cpp", "03_texture/texture.cpp", "04_fog/fog.cpp"}) {
+  for (const std::string& file : exerciseSources()) {
     const auto it = prefix.find(file);
     writeText(into / "exercises" / file, (it == prefix.end() ? "" : it->second) + readText(kRoot / "solutions" / file));
   }
   return into;
+}
+
+// " exercises/01_color/color.cpp ...": the stubs' paths in the repository, for tar.
+std::string stubFiles() {
+  std::string files;
+  for (const std::string& file : exerciseSources()) files += " exercises/" + file;
+  return files;
 }
 
 int run(const std::string& command) {
@@ -99,10 +107,7 @@ TEST(Batch, ClassOfGoodStubBuggyBrokenAndCheatingSubmissions) {
   const fs::path dir = tempDir("batch-class"), subs = dir / "submissions", out = dir / "out";
   solutionsCopy(subs / "alice");
   // The stubs, as an archive.
-  ASSERT_EQ(run("cd " + kRoot.string() + " && tar czf " + (subs / "bob.tar.gz").string() +
-                " exercises/01_color/color.cpp exercises/02_lighting/lighting.cpp exercises/03_texture/texture.cpp "
-                "exercises/04_fog/fog.cpp"),
-            0);
+  ASSERT_EQ(run("cd " + kRoot.string() + " && tar czf " + (subs / "bob.tar.gz").string() + stubFiles()), 0);
   // Three buggy solutions: one known mistake each.
   for (const char* m : {"WrongProvokingVertex", "NoNlGate", "FlippedV"})
     solutionsCopy(subs / (std::string("buggy_") + m),
@@ -201,10 +206,7 @@ TEST(Batch, HostileSubmissionsAreContainedAndTheOthersGradeUnchanged) {
 TEST(Batch, KilledAtARandomMomentAndRerunGivesTheSameGradebook) {
   const fs::path dir = tempDir("batch-kill"), subs = dir / "submissions";
   for (const char* id : {"s1", "s2", "s3", "s4"}) solutionsCopy(subs / id);
-  ASSERT_EQ(run("cd " + kRoot.string() + " && tar czf " + (subs / "s5.tar.gz").string() +
-                " exercises/01_color/color.cpp exercises/02_lighting/lighting.cpp exercises/03_texture/texture.cpp "
-                "exercises/04_fog/fog.cpp"),
-            0);
+  ASSERT_EQ(run("cd " + kRoot.string() + " && tar czf " + (subs / "s5.tar.gz").string() + stubFiles()), 0);
   const std::string args = " --no-unit-tests" + kScenes;
   ASSERT_EQ(runShadelab("batch " + subs.string() + " --out " + (dir / "whole").string() + args).exit_code, 0);
 

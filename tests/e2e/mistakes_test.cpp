@@ -2,6 +2,7 @@
 // solution file, docs/mistakes.md) must fail the scenes that bug affects and
 // pass every other one.
 #include "cli_support.h"
+#include "exercise_sources.h"
 #include "shadelab/module/exercises.h"
 #include "shadelab/scene.h"
 
@@ -366,7 +367,7 @@ TEST(Mistakes, CubeMapFacesInReverseFailsOnlyGlCubeBackgrounds) {
 std::set<std::string> mistakesInSolutions() {
   std::set<std::string> names;
   const std::regex call(R"re(mistake\("(\w*)"\))re");
-  for (const char* file : {"01_color/color.cpp", "02_lighting/lighting.cpp", "03_texture/texture.cpp", "04_fog/fog.cpp"}) {
+  for (const std::string& file : exerciseSources()) {
     std::ifstream in(fs::path(SHADELAB_SOURCE_ROOT) / "solutions" / file);
     const std::string text(std::istreambuf_iterator<char>(in), {});
     for (std::sregex_iterator it(text.begin(), text.end(), call), end; it != end; ++it) names.insert((*it)[1].str());
