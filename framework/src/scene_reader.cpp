@@ -163,7 +163,9 @@ void SceneReader::checkPipelineNeeds(const JsonNode& root, const Scene& scene) c
   }
 }
 
-// GL_FOG's state; glFog rejects a negative density (docs/scenes.md, "Fog").
+// GL_FOG's state (docs/scenes.md, "Every key"): glFog rejects a negative
+// density, and clamps the fog color to [0, 1], which the C++ pipelines would
+// not; so a color outside [0, 1] is refused here rather than drawn two ways.
 ex04::Fog SceneReader::parseFog(const JsonNode& node) const {
   expectObject(node, "{\"mode\": \"linear\", \"start\": 2, \"end\": 10, \"color\": [0.5, 0.5, 0.5]}");
   checkKeys(node, {"mode", "density", "start", "end", "color"});
@@ -172,7 +174,13 @@ ex04::Fog SceneReader::parseFog(const JsonNode& node) const {
   if (auto n = member(node, "density")) fog.density = floatIn(*n, 0, 1e6f, "[0, 1e6]" + kGlInvalid);
   if (auto n = member(node, "start")) fog.start = floatIn(*n, -1e6f, 1e6f, "[-1e6, 1e6]");
   if (auto n = member(node, "end")) fog.end = floatIn(*n, -1e6f, 1e6f, "[-1e6, 1e6]");
-  if (auto n = member(node, "color")) fog.color = color(*n);
+  if (auto n = member(node, "color")) {
+    fog.color = color(*n);
+    for (int i = 0; i < 4; ++i)
+      if (!(fog.color[i] >= 0 && fog.color[i] <= 1))
+        fail(*n, n->path + " must have components in [0, 1] (GL clamps the fog color there); got " +
+                     shortNumber(fog.color[i]));
+  }
   return fog;
 }
 

@@ -460,6 +460,7 @@ TEST_F(SceneLoader, RejectsBadFog) {
   expectError("{\n  \"fog\": {\"density\": -1}\n}", 2, 22, {"density", "GL_INVALID_VALUE"});
   expectError("{\n  \"fog\": {\"far\": 3}\n}", 2, 11, {"unknown key \"far\""});
   expectError("{\n  \"fog\": [1]\n}", 2, 10, {"\"mode\""});
+  expectError("{\n  \"fog\": {\"color\": [1.5, 0, 0]}\n}", 2, 20, {"fog.color", "[0, 1]", "1.5"});
 }
 
 TEST_F(SceneLoader, FrameworkDrawIsOneColorAndGouraudNeedsLightsOrFog) {
