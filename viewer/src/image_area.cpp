@@ -92,9 +92,7 @@ void drawBuildOutput(const ViewerState& state, float window_w, float window_h) {
   ImGui::PushStyleColor(ImGuiCol_TitleBgActive, ImVec4(0.65f, 0.12f, 0.12f, 1));
   const UncompiledExercise* broken = state.shownSceneUncompiled();
   const std::string title = broken == nullptr ? "Build failed: your code does not compile"
-                            : broken->source.empty()
-                                ? broken->exercise + " has no source: its functions are stubs"
-                                : broken->source + " does not compile: its exercise runs as stubs";
+                                              : broken->describe() + ": its exercise runs as stubs";
   ImGui::Begin(title.c_str(), nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                    ImGuiWindowFlags_NoFocusOnAppearing);

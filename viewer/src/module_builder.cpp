@@ -242,7 +242,7 @@ unsigned exerciseBit(const std::string& folder) {
 
 }  // namespace
 
-// One object per source, rebuilt when its source (or any student header) is newer.
+// One object per source, rebuilt when its source, a student header or a framework header is newer.
 BuildResult ModuleBuilder::buildDirect() const {
   BuildResult r;
   r.module = setup_.cache_dir / "shadelab_exercises.so";  // setup_.module in direct mode; cmake's stays its own
@@ -267,7 +267,16 @@ BuildResult ModuleBuilder::buildDirect() const {
       std::ofstream(stamp) << common;
     }
   }
-  fs::file_time_type newest_header = fs::file_time_type::min();
+  // The framework's own headers (the API, the module tables) are inputs of every
+  // object too: after an update of the framework, cached objects are stale.
+  fs::file_time_type newest_api = fs::file_time_type::min();
+  for (const fs::path& dir : setup_.include_dirs) {
+    if (!fs::is_directory(dir / "shadelab", error)) continue;
+    for (auto it = fs::recursive_directory_iterator(dir / "shadelab", error);
+         !error && it != fs::recursive_directory_iterator(); it.increment(error))
+      newest_api = std::max(newest_api, mtime(it->path()));
+  }
+  fs::file_time_type newest_header = newest_api;
   std::vector<fs::path> sources;
   for (const fs::path& file : watchedSources(setup_.root)) {
     if (file.extension() == ".h" || file.extension() == ".hpp") newest_header = std::max(newest_header, mtime(file));
@@ -278,12 +287,13 @@ BuildResult ModuleBuilder::buildDirect() const {
     r.output = "no exercise sources (*.cpp) under " + exercises.string() + "\n";
     return r;
   }
-  // Compiles into folder/name.o unless that is newer than its inputs; false when it does not compile.
+  // Compiles into `object` unless that is newer than its inputs; false when it does not compile.
   // Student sources compile from exercises/, so messages name them as "02_lighting/lighting.cpp".
   const auto compile = [&](const fs::path& source, const fs::path& object, bool student,
                            const std::string& extra) {
     const auto built = mtime(object);
-    if (fs::exists(object, error) && built >= mtime(source) && (!student || built >= newest_header)) return true;
+    if (fs::exists(object, error) && built >= mtime(source) && built >= (student ? newest_header : newest_api))
+      return true;
     const fs::path shown = student ? source.lexically_relative(exercises) : source.filename();
     r.output += "compiling " + shown.string() + "\n";
     const fs::path partial = object.string() + "." + std::to_string(getpid()) + ".tmp";
@@ -369,8 +379,7 @@ BuildResult ModuleBuilder::buildDirect() const {
   }
   r.ok = true;
   for (const UncompiledExercise& u : r.uncompiled)
-    r.output += "\n" + u.exercise + " runs as stubs: " + (u.source.empty() ? u.first_error : u.source + " does not compile") +
-                ". Fix it and save; the viewer rebuilds on its own.\n";
+    r.output += "\n" + u.exercise + " runs as stubs: " + u.describe() + ". Fix it and save; the viewer rebuilds on its own.\n";
   if (r.output.empty()) r.output = "up to date\n";
   return r;
 }

@@ -69,6 +69,8 @@ struct UncompiledExercise {
   std::string exercise;     // its folder: "02_lighting"
   std::string source;       // relative to exercises/: "02_lighting/lighting.cpp"
   std::string first_error;  // the compiler's first error (grader::firstCompilerError)
+  // "02_lighting/lighting.cpp does not compile", or "04_fog has no source".
+  std::string describe() const { return source.empty() ? exercise + " has no source" : source + " does not compile"; }
 };
 
 struct BuildResult {

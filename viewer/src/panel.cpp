@@ -53,8 +53,7 @@ void buildSection(const ViewerState& state) {
   else if (last && last->ok) {
     ImGui::PushStyleColor(ImGuiCol_Text, kRed);
     for (const UncompiledExercise& u : last->uncompiled)
-      ImGui::TextWrapped("%s: its scenes show the error, the rest runs",
-                         (u.source.empty() ? u.exercise + " has no source" : u.source + " does not compile").c_str());
+      ImGui::TextWrapped("%s: its scenes show the error, the rest runs", u.describe().c_str());
     ImGui::PopStyleColor();
   }
   else if (last) ImGui::TextColored(kRed, "BUILD FAILED: the compiler's messages are on the left");
