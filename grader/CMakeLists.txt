@@ -26,6 +26,7 @@ add_library(shadelab_grader STATIC
   # grading/: one implementation's scenes and unit tests to a verdict
   src/grading/grade.cpp
   src/grading/localise.cpp
+  src/grading/mistake_naming.cpp
   src/grading/tolerance.cpp
   src/grading/unit_tests.cpp
   src/grading/timing.cpp

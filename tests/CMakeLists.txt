@@ -211,6 +211,7 @@ shadelab_add_test(grader_tests
   grader/compare_test.cpp
   grader/colour_difference_test.cpp
   grader/envelope_test.cpp
+  grader/mistake_naming_test.cpp
   grader/sweep_parameters_test.cpp
   LABELS grader
   LIBS shadelab::grader)

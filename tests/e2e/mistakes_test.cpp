@@ -24,14 +24,18 @@ constexpr int kExercises = 0 SHADELAB_EXERCISES(SHADELAB_COUNT_EXERCISE);
 
 struct Graded {
   std::set<std::string> failing, passing, failing_public;
-  std::set<std::string> named;  // failing scenes whose report names this very mistake
+  std::set<std::string> named;    // failing scenes whose report names this very mistake (alone or with look-alikes)
+  std::set<std::string> unnamed;  // failing scenes whose report does not name it, with what it says instead
+  std::set<std::string> terms_undeclared;  // failing scenes whose wrong terms the catalogue's "terms" leave out
   std::set<std::string> mislocalised;  // failing scenes whose "look at" is not a task the mistake's hint names
   std::map<std::string, shadelab::Scene> scenes;
 };
 
 Graded gradeMistake(const std::string& mistake) {
   // The tasks the mistake lies in: the tags its hint names, "(EX2.3)".
-  const std::string hint = readJson(fs::path(SHADELAB_SOURCE_ROOT) / "solutions/mistakes.json")[mistake]["hint"];
+  const nlohmann::json entry = readJson(fs::path(SHADELAB_SOURCE_ROOT) / "solutions/mistakes.json")[mistake];
+  const std::string hint = entry["hint"];
+  const std::set<std::string> declared_terms(entry["terms"].begin(), entry["terms"].end());
   std::set<std::string> tasks;
   int exercise = 99;
   static const std::regex tag(R"(EX(\d+)\.\d+)");
@@ -58,7 +62,19 @@ Graded gradeMistake(const std::string& mistake) {
     (s["status"] == "pass" ? g.passing : g.failing).insert(id);
     // Public or held-out is the scene's folder (exercises/ or solutions/), as the grader says.
     if (s["status"] == "fail" && s["visibility"] == "public") g.failing_public.insert(id);
-    if (s["status"] == "fail" && s["mistake"].is_object() && s["mistake"]["name"] == mistake) g.named.insert(id);
+    if (s["status"] == "fail") {
+      // Named alone, or as one of look-alikes (each with the scene that tells them apart).
+      bool named = false;
+      if (s["mistake"].is_object()) {
+        named = s["mistake"]["name"] == mistake;
+        for (const auto& other : s["mistake"]["look_alikes"]) named = named || other["name"] == mistake;
+      }
+      if (named) g.named.insert(id);
+      else g.unnamed.insert(id + " (it says " + s["mistake"].dump() + ")");
+      for (const auto& t : s["terms"])
+        if (t["rendered"] == true && t["matches"] == false && !declared_terms.count(t["term"]))
+          g.terms_undeclared.insert(id + ": " + t["term"].get<std::string>());
+    }
     // Substitution and the unit tests point at the task the mistake lies in.
     const std::string look_at = s["localisation"]["look_at"];
     if (s["status"] == "fail" && !tasks.count(look_at.substr(0, look_at.find(' '))))
@@ -79,6 +95,10 @@ void expectFailsExactlyWhere(const std::string& mistake, const std::function<boo
   for (const auto& id : g.failing)
     EXPECT_TRUE(affected(g.scenes.at(id))) << mistake << " fails " << id << ", which it should not affect";
   for (const auto& id : g.mislocalised) ADD_FAILURE() << mistake << " is localised elsewhere on " << id;
+  // Consistent or silent must not mean silent about the catalogue's own bug.
+  for (const auto& id : g.unnamed) ADD_FAILURE() << "the report does not name " << mistake << " on " << id;
+  for (const auto& t : g.terms_undeclared)
+    ADD_FAILURE() << mistake << " changes a term its \"terms\" in solutions/mistakes.json leave out, on " << t;
 }
 
 bool any(const shadelab::Scene& s, const std::function<bool(const shadelab::Object&)>& f) {

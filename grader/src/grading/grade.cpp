@@ -3,6 +3,7 @@
 #include "shadelab/atomic_file.h"
 #include "shadelab/grader/envelope.h"
 #include "shadelab/grader/localise.h"
+#include "shadelab/grader/mistake_naming.h"
 #include "shadelab/grader/reference_timings.h"
 #include "shadelab/grader/timing.h"
 
@@ -215,6 +216,7 @@ GradeRun grade(const GradeOptions& options) {
   run.held_out_included = options.include_held_out;
   run.isolation = isolationFor(options.workers);
   const auto entries = filterScenes(discoverScenes(options.root, options.include_held_out), options.patterns);
+  const std::vector<KnownMistake> catalogue = loadMistakeCatalogue(options.root);
   std::vector<Scene> scenes;
   std::vector<Grading> gradings;
   for (const auto& e : entries) {  // a bad scene (or its "grading") stops here, before any render
@@ -265,7 +267,8 @@ GradeRun grade(const GradeOptions& options) {
       envelope = loadEnvelope(g.entry);
       g.comparison = compareImages(r.render.image, *expected, g.tolerance, envelope);
       score(g);
-      if (g.status == Status::Fail) g.mistake = closestMistake(r.render.image, g.comparison, g.entry, g.tolerance);
+      if (g.status == Status::Fail)
+        g.mistake_candidates = mistakeCandidates(r.render.image, g.comparison, g.entry, g.tolerance, catalogue);
     }
     if (!options.report_dir.empty()) writeImages(g, r.render.image, expected ? &*expected : nullptr, envelope, options.report_dir);
   });
@@ -293,8 +296,8 @@ GradeRun grade(const GradeOptions& options) {
   }
   run.localisation_renders = localiseFailures(run.scenes, scenes, run.unit_groups, options);
   lap("localisation");
-  for (auto& g : run.scenes)  // consistent or silent (docs/mistakes.md)
-    if (!mistakeAgreesWithLocalisation(g, !options.unit_tests_dir.empty())) g.mistake.reset();
+  // Consistent or silent, against the stored scenes a student can look at too.
+  nameMistakes(run.scenes, discoverScenes(options.root, options.include_held_out), !options.unit_tests_dir.empty());
   for (auto& g : run.scenes)
     if (const std::string terms = termSummary(g.terms); !terms.empty()) g.message += "; " + terms;
   attachReferenceTimes(run);

@@ -143,8 +143,7 @@ int localiseFailures(std::vector<SceneGrade>& grades, const std::vector<Scene>& 
   return renders;
 }
 
-bool mistakeAgreesWithLocalisation(const SceneGrade& g, bool unit_tests_ran) {
-  if (!g.mistake) return true;
+bool mistakeAgreesWithLocalisation(const SceneGrade& g, const KnownMistake& mistake, bool unit_tests_ran) {
   const Localisation& l = g.localisation;
   if (l.fixed_by.empty() && l.failing_units.empty()) return true;  // nothing to contradict it
   // A failing unit test is the sharpest witness: then only the task to look at.
@@ -156,7 +155,7 @@ bool mistakeAgreesWithLocalisation(const SceneGrade& g, bool unit_tests_ran) {
       if (!contains(g.functions, task)) suspects.insert(task);
   // The mistake's tasks are the tags its hint names, "(EX2.3)".
   static const std::regex tag(R"(EX\d+\.\d+)");
-  const std::string& hint = g.mistake->mistake.hint;
+  const std::string& hint = mistake.hint;
   for (auto it = std::sregex_iterator(hint.begin(), hint.end(), tag); it != std::sregex_iterator(); ++it)
     for (const std::string& suspect : suspects)
       if (suspect.starts_with(it->str() + " ")) return true;

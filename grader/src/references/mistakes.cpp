@@ -1,8 +1,12 @@
 #include "shadelab/grader/mistakes.h"
 
+#include "shadelab/grader/terms.h"
+
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <fstream>
+#include <sstream>
 
 namespace shadelab::grader {
 
@@ -12,6 +16,41 @@ namespace {
 constexpr const char* kNameKey = "shadelab:mistake";
 constexpr const char* kSummaryKey = "shadelab:mistake_summary";
 constexpr const char* kHintKey = "shadelab:mistake_hint";
+constexpr const char* kTermsKey = "shadelab:mistake_terms";  // comma-separated; "" = none
+
+bool isTermName(const std::string& name) {
+  return std::any_of(kTerms.begin(), kTerms.end(), [&](Term t) { return name == toString(t); });
+}
+
+std::string joinTerms(const std::vector<std::string>& terms) {
+  std::string text;
+  for (const auto& t : terms) text += (text.empty() ? "" : ",") + t;
+  return text;
+}
+
+std::vector<std::string> splitTerms(const std::string& text) {
+  std::vector<std::string> terms;
+  std::stringstream in(text);
+  for (std::string t; std::getline(in, t, ',');)
+    if (!t.empty()) terms.push_back(t);
+  return terms;
+}
+
+// The mistake a stored image shows: the catalogue's entry when it has one, else the image's stamp.
+KnownMistake stampedMistake(const fs::path& image, const std::string& fallback_name,
+                            const std::vector<KnownMistake>& catalogue) {
+  const ImageMetadata meta = readImageMetadata(image);
+  const auto get = [&](const char* key) -> std::optional<std::string> {
+    const auto it = meta.find(key);
+    return it == meta.end() ? std::nullopt : std::optional(it->second);
+  };
+  const std::string name = get(kNameKey).value_or(fallback_name);
+  const auto known = std::find_if(catalogue.begin(), catalogue.end(), [&](const KnownMistake& m) { return m.name == name; });
+  if (known != catalogue.end()) return *known;
+  KnownMistake m{name, get(kSummaryKey).value_or(""), get(kHintKey).value_or(""), std::nullopt};
+  if (const auto terms = get(kTermsKey)) m.terms = splitTerms(*terms);
+  return m;
+}
 }  // namespace
 
 std::vector<KnownMistake> loadMistakeCatalogue(const fs::path& root) {
@@ -25,12 +64,21 @@ std::vector<KnownMistake> loadMistakeCatalogue(const fs::path& root) {
   } catch (const nlohmann::json::parse_error& e) {
     throw SceneError(file, 0, 0, std::string("invalid JSON: ") + e.what());
   }
-  if (!json.is_object()) throw SceneError(file, 1, 1, "expected {\"Name\": {\"summary\": ..., \"hint\": ...}, ...}");
+  const char* expected =
+      "expected {\"summary\": \"...\", \"hint\": \"... (EXn.m) ...\", \"terms\": [the lighting terms it can change, of "
+      "\"emission\", \"ambient\", \"diffuse\", \"specular\"; [] for a bug outside lighting]}";
+  if (!json.is_object()) throw SceneError(file, 1, 1, std::string("expected {\"Name\": {...}, ...}: ") + expected);
   for (const auto& [name, entry] : json.items()) {
     if (!entry.is_object() || !entry.contains("summary") || !entry["summary"].is_string() ||
-        !entry.contains("hint") || !entry["hint"].is_string())
-      throw SceneError(file, 0, 0, name + ": expected {\"summary\": \"...\", \"hint\": \"...\"}");
-    catalogue.push_back({name, entry["summary"], entry["hint"]});
+        !entry.contains("hint") || !entry["hint"].is_string() || !entry.contains("terms") || !entry["terms"].is_array())
+      throw SceneError(file, 0, 0, name + ": " + expected);
+    std::vector<std::string> terms;
+    for (const auto& t : entry["terms"]) {
+      if (!t.is_string() || !isTermName(t))
+        throw SceneError(file, 0, 0, name + ": \"terms\" has " + t.dump() + "; " + expected);
+      terms.push_back(t);
+    }
+    catalogue.push_back({name, entry["summary"], entry["hint"], terms});
   }
   return catalogue;
 }
@@ -42,15 +90,18 @@ fs::path mistakeReference(const SceneEntry& entry, const std::string& mistake) {
 }
 
 ImageMetadata mistakeMetadata(const KnownMistake& mistake, const std::string& scene_id) {
-  return {{kNameKey, mistake.name}, {kSummaryKey, mistake.summary}, {kHintKey, mistake.hint},
-          {"shadelab:scene", scene_id}};
+  ImageMetadata meta{{kNameKey, mistake.name}, {kSummaryKey, mistake.summary}, {kHintKey, mistake.hint},
+                     {"shadelab:scene", scene_id}};
+  if (mistake.terms) meta[kTermsKey] = joinTerms(*mistake.terms);
+  return meta;
 }
 
-std::optional<MistakeMatch> closestMistake(const Image& actual, const Comparison& against_reference,
-                                           const SceneEntry& entry, const Tolerance& tolerance) {
+std::vector<MistakeCandidate> mistakeCandidates(const Image& actual, const Comparison& against_reference,
+                                                const SceneEntry& entry, const Tolerance& tolerance,
+                                                const std::vector<KnownMistake>& catalogue) {
+  std::vector<MistakeCandidate> found;
   std::error_code error;
-  if (!fs::is_directory(mistakesFolder(entry), error)) return std::nullopt;
-  std::optional<MistakeMatch> best;
+  if (!fs::is_directory(mistakesFolder(entry), error)) return found;
   const std::string prefix = entry.name + ".";
   for (const auto& file : fs::directory_iterator(mistakesFolder(entry), error)) {
     const std::string stem = file.path().stem().string();
@@ -59,16 +110,28 @@ std::optional<MistakeMatch> closestMistake(const Image& actual, const Comparison
     const Comparison c = compareImages(actual, readImage(file.path()), tolerance);
     const bool close = c.passed || (c.failing_fraction <= 0.25 * against_reference.failing_fraction &&
                                     c.failing_fraction < 0.01);
-    if (!close || (best && best->failing_fraction <= c.failing_fraction)) continue;
-    const ImageMetadata meta = readImageMetadata(file.path());
-    const auto get = [&](const char* key, const std::string& fallback) {
-      const auto it = meta.find(key);
-      return it == meta.end() ? fallback : it->second;
-    };
-    best = MistakeMatch{{get(kNameKey, stem.substr(prefix.size())), get(kSummaryKey, ""), get(kHintKey, "")},
-                        c.failing_fraction};
+    const bool nearer = c.same_size && c.rmse <= 0.5 * against_reference.rmse;
+    if (!close && !nearer) continue;
+    found.push_back({stampedMistake(file.path(), stem.substr(prefix.size()), catalogue), c.failing_fraction, close, nearer});
   }
-  return best;
+  std::sort(found.begin(), found.end(), [](const MistakeCandidate& a, const MistakeCandidate& b) {
+    if (a.close != b.close) return a.close;
+    if (a.failing_fraction != b.failing_fraction) return a.failing_fraction < b.failing_fraction;
+    return a.mistake.name < b.mistake.name;
+  });
+  return found;
+}
+
+std::string describeMistake(const MistakeMatch& match) {
+  if (match.look_alikes.empty())
+    return "Looks like a known mistake: " + match.mistake.summary + " " + match.mistake.hint;
+  std::string text = "Looks like one of these known mistakes, which render this scene the same: " +
+                     match.mistake.summary + " " + match.mistake.hint;
+  for (const auto& other : match.look_alikes)
+    text += " Or: " + other.mistake.summary + " " + other.mistake.hint +
+            (other.separating_scene.empty() ? " (no scene tells these two apart)"
+                                            : " (the scene " + other.separating_scene + " tells these two apart)");
+  return text;
 }
 
 }  // namespace shadelab::grader

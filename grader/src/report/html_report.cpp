@@ -215,9 +215,18 @@ class Page {
     if (!s.localisation.explanation.empty())
       out_ << "<p class=\"look-at\">" << (s.localisation.look_at.empty() ? "" : "<b>Look at <code>" + esc(s.localisation.look_at) + "</code></b>: ")
            << esc(s.localisation.explanation) << "</p>\n";
-    if (s.mistake)
-      out_ << "<p class=\"mistake\"><b>Looks like a known mistake:</b> " << esc(s.mistake->mistake.summary) << "<br>"
-           << esc(s.mistake->mistake.hint) << "</p>\n";
+    if (s.mistake) {
+      const MistakeMatch& m = *s.mistake;
+      out_ << "<p class=\"mistake\"><b>Looks like "
+           << (m.look_alikes.empty() ? "a known mistake:" : "one of these known mistakes, which render this scene the same:")
+           << "</b> " << esc(m.mistake.summary) << "<br>" << esc(m.mistake.hint);
+      for (const LookAlike& other : m.look_alikes)
+        out_ << "<br><b>Or:</b> " << esc(other.mistake.summary) << "<br>" << esc(other.mistake.hint) << "<br><i>"
+             << (other.separating_scene.empty() ? "No scene tells these two apart."
+                                                : "The scene " + esc(other.separating_scene) + " tells these two apart.")
+             << "</i>";
+      out_ << "</p>\n";
+    }
     for (const auto& e : s.gl_errors) out_ << "<p class=\"reason\">GL reported " << esc(e) << "</p>\n";
     if (s.numeric.any())
       out_ << "<p class=\"reason\">Your output held " << s.numeric.nan << " NaN, " << s.numeric.inf << " infinite and "

@@ -81,9 +81,15 @@ void printTable(const GradeRun& run, std::ostream& out) {
     if (!s.localisation.explanation.empty())
       out << "    " << (s.localisation.look_at.empty() ? "" : "look at " + s.localisation.look_at + ": ")
           << s.localisation.explanation << "\n";
-    if (s.mistake)
-      out << "    looks like a known mistake: " << s.mistake->mistake.summary << "\n      " << s.mistake->mistake.hint
-          << "\n";
+    if (s.mistake) {
+      out << "    looks like " << (s.mistake->look_alikes.empty() ? "a known mistake: " : "one of these known mistakes: ")
+          << s.mistake->mistake.summary << "\n      " << s.mistake->mistake.hint << "\n";
+      for (const LookAlike& other : s.mistake->look_alikes)
+        out << "    or: " << other.mistake.summary << "\n      " << other.mistake.hint << "\n      "
+            << (other.separating_scene.empty() ? "no scene tells these two apart"
+                                               : "the scene " + other.separating_scene + " tells these two apart")
+            << "\n";
+    }
     for (const auto& e : s.gl_errors) out << "    GL reported " << e << " during the student's calls\n";
     if (s.numeric.any())
       out << "    your output had " << s.numeric.nan << " NaN, " << s.numeric.inf << " infinite and " << s.numeric.negative
@@ -129,9 +135,15 @@ nlohmann::json toJson(const GradeRun& run) {
       terms.push_back({{"term", toString(t.term)}, {"rendered", t.rendered}, {"matches", t.matches},
                        {"failing_fraction", t.failing_fraction}, {"max_error", t.max_error}, {"message", t.message}});
     nlohmann::json mistake = nullptr;
-    if (s.mistake)
+    if (s.mistake) {
+      nlohmann::json look_alikes = nlohmann::json::array();
+      for (const LookAlike& other : s.mistake->look_alikes)
+        look_alikes.push_back({{"name", other.mistake.name}, {"summary", other.mistake.summary},
+                               {"hint", other.mistake.hint}, {"separating_scene", other.separating_scene}});
       mistake = {{"name", s.mistake->mistake.name}, {"summary", s.mistake->mistake.summary},
-                 {"hint", s.mistake->mistake.hint}, {"failing_fraction", s.mistake->failing_fraction}};
+                 {"hint", s.mistake->mistake.hint}, {"failing_fraction", s.mistake->failing_fraction},
+                 {"look_alikes", look_alikes}};
+    }
     scenes.push_back({
         {"id", s.entry.id()}, {"exercise", s.entry.exercise}, {"name", s.entry.name}, {"title", s.title},
         {"file", s.entry.file.string()}, {"visibility", s.entry.visibility == Visibility::Public ? "public" : "hidden"},

@@ -68,7 +68,8 @@ struct SceneGrade {
   std::vector<std::string> gl_errors;
   NumericIssues numeric;
   std::vector<TermCheck> terms;           // failing lit scenes only
-  std::optional<MistakeMatch> mistake;    // failing scenes: the known mistake it looks like, if close
+  std::vector<MistakeCandidate> mistake_candidates;  // failing scenes: stored mistake images it resembles
+  std::optional<MistakeMatch> mistake;    // failing scenes: the known mistake named (mistake_naming.h)
   Localisation localisation;              // failing scenes
   // "actual", "expected", "difference", "heatmap", "<term>.actual", "<term>.expected"
   std::map<std::string, std::filesystem::path> files;

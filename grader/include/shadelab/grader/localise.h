@@ -24,12 +24,12 @@ namespace shadelab::grader {
 int localiseFailures(std::vector<SceneGrade>& grades, const std::vector<Scene>& scenes,
                      const std::vector<UnitGroup>& unit_groups, const GradeOptions& options);
 
-// Whether the known mistake a failing scene looks like (g.mistake) names a
-// task its localisation suspects (its hint's tags against the task to look at
+// Whether a known mistake a failing scene looks like names a task its
+// localisation suspects (its hint's tags against the task to look at
 // where unit tests of the scene's tasks fail; else against the functions whose
 // replacement fixed it and, when no unit tests ran, what those call). A
 // mistake that contradicts it is not named.
-bool mistakeAgreesWithLocalisation(const SceneGrade& g, bool unit_tests_ran);
+bool mistakeAgreesWithLocalisation(const SceneGrade& g, const KnownMistake& mistake, bool unit_tests_ran);
 
 // The tasks to fix first: each failing scene's task to look at, with the
 // points its scenes lost, most points first.

@@ -21,6 +21,9 @@ struct KnownMistake {
   std::string name;     // e.g. "NoNlGate"
   std::string summary;  // one sentence a student recognises
   std::string hint;     // where to look, with the task tag
+  // The lighting terms (terms.h's names) the bug can change; none for a bug
+  // outside lighting. Unknown (nullopt) for an image stamped before terms were.
+  std::optional<std::vector<std::string>> terms;
 };
 
 // The catalogue in <root>/solutions/mistakes.json; empty when absent (student kit).
@@ -32,15 +35,41 @@ std::filesystem::path mistakeReference(const SceneEntry& entry, const std::strin
 // Image metadata keys the stored mistake renders carry.
 ImageMetadata mistakeMetadata(const KnownMistake& mistake, const std::string& scene_id);
 
-struct MistakeMatch {
+// A stored mistake image a failing render resembles.
+struct MistakeCandidate {
   KnownMistake mistake;
   double failing_fraction = 0;  // of the render against the mistake's image
+  // Close: within the scene's tolerance of the mistake's image, or failing at
+  // most a quarter as many pixels as against the reference (and under 1%).
+  bool close = false;
+  // Nearer: its RMSE to the mistake's image is at most half its RMSE to the
+  // reference (a variant of the bug that renders a little differently).
+  bool nearer = false;
 };
 
-// The stored mistake whose image the render matches best, if it is close
-// enough: within the scene's tolerance, or failing at most a quarter as many
-// pixels as against the reference (and under 1%). Nothing when none is.
-std::optional<MistakeMatch> closestMistake(const Image& actual, const Comparison& against_reference,
-                                           const SceneEntry& entry, const Tolerance& tolerance);
+// Every stored mistake image of the scene the render is close or nearer to,
+// best first. Names, summaries and hints come from `catalogue` where it has
+// the mistake (instructor side), else from the image's own stamp (student kit).
+std::vector<MistakeCandidate> mistakeCandidates(const Image& actual, const Comparison& against_reference,
+                                                const SceneEntry& entry, const Tolerance& tolerance,
+                                                const std::vector<KnownMistake>& catalogue);
+
+// Another mistake that renders a scene the same, and a scene that tells the
+// two apart ("" when no stored scene does).
+struct LookAlike {
+  KnownMistake mistake;
+  std::string separating_scene;
+};
+
+// What a failing scene's report says about known mistakes (mistake_naming.h).
+struct MistakeMatch {
+  KnownMistake mistake;
+  double failing_fraction = 0;       // of the render against the mistake's image
+  std::vector<LookAlike> look_alikes;  // "looks like A or B"
+};
+
+// The report's sentence: "Looks like a known mistake: <summary> <hint>", or
+// with look-alikes "Looks like one of these known mistakes: ...; <scene> tells them apart".
+std::string describeMistake(const MistakeMatch& match);
 
 }  // namespace shadelab::grader

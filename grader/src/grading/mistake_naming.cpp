@@ -1,0 +1,122 @@
+// Consistent or silent (shadelab/grader/mistake_naming.h).
+#include "shadelab/grader/mistake_naming.h"
+
+#include "shadelab/grader/localise.h"
+#include "shadelab/grader/terms.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+namespace shadelab::grader {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Whether a mistake fails a scene: `refs update` keeps its image only there.
+class StoredImages {
+ public:
+  bool fails(const SceneEntry& entry, const std::string& mistake) {
+    const fs::path file = mistakeReference(entry, mistake);
+    auto it = known_.find(file);
+    if (it == known_.end()) it = known_.emplace(file, fs::exists(file)).first;
+    return it->second;
+  }
+
+ private:
+  std::map<fs::path, bool> known_;
+};
+
+bool passed(Status s) { return s == Status::Pass || s == Status::Warn; }
+
+const MistakeCandidate* candidate(const SceneGrade& g, const std::string& mistake) {
+  for (const auto& c : g.mistake_candidates)
+    if (c.mistake.name == mistake) return &c;
+  return nullptr;
+}
+
+// The failing scenes a mistake explains, or nothing when the code's results
+// contradict it: it would fail a scene this code passes, or a scene this code
+// fails differently.
+std::optional<std::set<std::size_t>> explained(const std::string& mistake, const std::vector<SceneGrade>& grades,
+                                               StoredImages& stored) {
+  std::set<std::size_t> scenes;
+  for (std::size_t i = 0; i < grades.size(); ++i) {
+    if (!stored.fails(grades[i].entry, mistake)) continue;
+    if (passed(grades[i].status)) return std::nullopt;
+    if (grades[i].status != Status::Fail) continue;  // it did not render: no evidence either way
+    if (!candidate(grades[i], mistake)) return std::nullopt;
+    scenes.insert(i);
+  }
+  if (scenes.empty()) return std::nullopt;
+  return scenes;
+}
+
+// The term breakdown's wrong terms are all ones the mistake can change.
+bool termsAgree(const SceneGrade& g, const KnownMistake& m) {
+  if (!m.terms) return true;  // an old stamp: unknown
+  return std::all_of(g.terms.begin(), g.terms.end(), [&](const TermCheck& t) {
+    return !t.rendered || t.matches ||
+           std::find(m.terms->begin(), m.terms->end(), toString(t.term)) != m.terms->end();
+  });
+}
+
+bool sameImage(const SceneGrade& g, const std::string& a, const std::string& b) {
+  return compareImages(readImage(mistakeReference(g.entry, a)), readImage(mistakeReference(g.entry, b)), g.tolerance).passed;
+}
+
+bool strictlyContains(const std::set<std::size_t>& big, const std::set<std::size_t>& small) {
+  return big.size() > small.size() && std::includes(big.begin(), big.end(), small.begin(), small.end());
+}
+
+// A scene one of the two fails and the other does not, public scenes first;
+// else one of the run's scenes both fail differently.
+std::string separatingScene(const std::string& a, const std::string& b, const std::vector<SceneEntry>& entries,
+                            const std::vector<SceneGrade>& grades, StoredImages& stored) {
+  for (Visibility v : {Visibility::Public, Visibility::Hidden})
+    for (const auto& e : entries)
+      if (e.visibility == v && stored.fails(e, a) != stored.fails(e, b)) return e.id();
+  for (const auto& g : grades)
+    if (stored.fails(g.entry, a) && stored.fails(g.entry, b) && !sameImage(g, a, b)) return g.entry.id();
+  return "";
+}
+
+}  // namespace
+
+void nameMistakes(std::vector<SceneGrade>& grades, const std::vector<SceneEntry>& stored_entries, bool unit_tests_ran) {
+  StoredImages stored;
+  std::map<std::string, std::optional<std::set<std::size_t>>> evidence;  // per mistake, over the whole run
+  const auto explains = [&](const std::string& m) -> const std::optional<std::set<std::size_t>>& {
+    auto it = evidence.find(m);
+    if (it == evidence.end()) it = evidence.emplace(m, explained(m, grades, stored)).first;
+    return it->second;
+  };
+  for (SceneGrade& g : grades) {
+    g.mistake.reset();
+    if (g.status != Status::Fail) continue;
+    std::vector<const MistakeCandidate*> options;  // best first, as the candidates are
+    for (const auto& c : g.mistake_candidates)
+      if (explains(c.mistake.name) && termsAgree(g, c.mistake) &&
+          mistakeAgreesWithLocalisation(g, c.mistake, unit_tests_ran))
+        options.push_back(&c);
+    if (options.empty()) continue;
+    // The best image and the options whose image here is the same; of those,
+    // one that explains strictly more of the failing scenes is the better explanation.
+    std::vector<const MistakeCandidate*> alike{options.front()}, kept;
+    for (std::size_t k = 1; k < options.size(); ++k)
+      if (sameImage(g, options.front()->mistake.name, options[k]->mistake.name)) alike.push_back(options[k]);
+    for (const MistakeCandidate* a : alike)
+      if (std::none_of(alike.begin(), alike.end(), [&](const MistakeCandidate* b) {
+            return strictlyContains(*explains(b->mistake.name), *explains(a->mistake.name));
+          }))
+        kept.push_back(a);
+    MistakeMatch match{kept.front()->mistake, kept.front()->failing_fraction, {}};
+    for (std::size_t k = 1; k < kept.size(); ++k)
+      match.look_alikes.push_back(
+          {kept[k]->mistake, separatingScene(kept.front()->mistake.name, kept[k]->mistake.name, stored_entries, grades, stored)});
+    g.mistake = std::move(match);
+  }
+}
+
+}  // namespace shadelab::grader
