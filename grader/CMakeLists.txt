@@ -4,6 +4,7 @@ add_library(shadelab_grader STATIC
   src/references/catalogue.cpp
   src/references/refs.cpp
   src/references/mistakes.cpp
+  src/references/lookalikes.cpp
   src/references/envelope.cpp
   src/references/reference_timings.cpp
   # compare/: scoring one image against its reference (and perceptually), per-term variants

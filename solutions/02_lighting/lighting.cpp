@@ -49,6 +49,7 @@ float power(float x, float s) { return s == 0.0f ? 1.0f : std::pow(x, s); }
 
 Vec3 reflect(const Vec3& l, const Vec3& n) {
   if (mistake("ReflectSignFlipped")) return l - 2.0f * glm::dot(n, l) * n;
+  if (mistake("ReflectWithoutFactorTwo")) return -l + glm::dot(n, l) * n;  // the projection counted once
   return -l + 2.0f * glm::dot(n, l) * n;
 }
 
@@ -64,12 +65,15 @@ float phongSpecular(const Vec3& n, const Vec3& l, const Vec3& v, float shininess
 
 float blinnSpecular(const Vec3& n, const Vec3& l, const Vec3& v, float shininess) {
   if (!(glm::dot(n, l) > 0.0f) && !mistake("NoNlGate")) return 0.0f;
-  const Vec3 h = mistake("UnnormalizedHalfVector") ? l + v : safeNormalize(l + v);
+  const Vec3 h = mistake("UnnormalizedHalfVector") ? l + v
+                 : mistake("BlinnUsesLightNotHalf") ? l  // (n.l)^s: the light vector for the half vector
+                                                    : safeNormalize(l + v);
   return power(std::max(glm::dot(n, h), 0.0f), shininess);
 }
 
 float distanceAttenuation(float d, float k0, float k1, float k2) {
   if (mistake("QuadraticAttenuationNotSquared")) return 1.0f / (k0 + k1 * d + k2 * d);
+  if (mistake("AttenuationNotInverted")) return k0 + k1 * d + k2 * d * d;  // the denominator alone
   return 1.0f / (k0 + k1 * d + k2 * d * d);
 }
 
@@ -78,7 +82,7 @@ float spotlightFactor(const Vec3& light_to_point, const Vec3& spot_direction, fl
   const float c = glm::dot(light_to_point, safeNormalize(spot_direction));
   const float cutoff_radians =
       mistake("SpotCutoffDegreesAsRadians") ? cutoff_degrees : cutoff_degrees * kPi / 180.0f;
-  if (!(c >= std::cos(cutoff_radians))) return 0.0f;
+  if (!(c >= std::cos(cutoff_radians)) != mistake("SpotConeInverted")) return 0.0f;  // lit outside the cone
   if (mistake("SpotExponentIgnored")) return 1.0f;  // a hard-edged cone, no falloff
   return power(std::max(c, 0.0f), exponent);
 }
@@ -98,7 +102,8 @@ Color4 shade(const SurfacePoint& point, const Material& m, const std::vector<Lig
     if (light.position.w == 0.0f) {
       l = safeNormalize(Vec3(light.position));
     } else {
-      const Vec3 to_light = Vec3(light.position) / light.position.w - point.position;
+      const Vec3 to_light = mistake("LightVectorReversed") ? point.position - Vec3(light.position) / light.position.w
+                                                           : Vec3(light.position) / light.position.w - point.position;
       const float d = std::sqrt(glm::dot(to_light, to_light));
       l = safeNormalize(to_light);
       factor = distanceAttenuation(d, light.constant_attenuation, light.linear_attenuation,
@@ -110,7 +115,8 @@ Color4 shade(const SurfacePoint& point, const Material& m, const std::vector<Lig
     const float spec = mistake("SpecularMissing") ? 0.0f
                        : blinn                     ? blinnSpecular(n, l, v, m.shininess)
                                                    : phongSpecular(n, l, v, m.shininess);
-    Vec3 terms = Vec3(m.ambient) * Vec3(light.ambient) + diffuse * Vec3(m.diffuse) * Vec3(light.diffuse) +
+    Vec3 terms = (mistake("LightAmbientMissing") ? Vec3(0.0f) : Vec3(m.ambient) * Vec3(light.ambient)) +
+                 diffuse * Vec3(m.diffuse) * Vec3(light.diffuse) +
                  spec * Vec3(m.specular) * Vec3(light.specular);
     if (mistake("AttenuationOnEmission") && &light == &lights.front()) terms += scene_color;
     c += factor * terms;

@@ -95,6 +95,7 @@ int wrapIndex(long long i, int size, WrapMode mode) {
     case WrapMode::ClampToEdge: return static_cast<int>(std::clamp(i, 0LL, n - 1));
     case WrapMode::MirroredRepeat: {
       const long long m = ((i % (2 * n)) + 2 * n) % (2 * n);
+      if (mistake("MirroredRepeatStartsMirrored")) return static_cast<int>(m < n ? n - 1 - m : m - n);  // [0, 1) flipped
       return static_cast<int>(m < n ? m : 2 * n - 1 - m);
     }
     case WrapMode::ClampToBorder: return i < 0 || i >= n ? -1 : static_cast<int>(i);
@@ -285,8 +286,10 @@ unsigned createTexture(const std::vector<Texture8>& levels, const SamplerState& 
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, s.mag == Filter::Linear ? GL_LINEAR : GL_NEAREST);
   // Left out, GL's default NEAREST_MIPMAP_LINEAR applies (here: nearest within level 0).
   if (!mistake("MinFilterNotSet")) glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, glMinFilter(s.min, s.mip));
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, glWrap(s.wrap_s));
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, glWrap(s.wrap_t));
+  if (!mistake("WrapModeNotSet")) {  // GL's default: GL_REPEAT both ways
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, glWrap(s.wrap_s));
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, glWrap(s.wrap_t));
+  }
   glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, &s.border[0]);
   return name;
 }

@@ -34,6 +34,7 @@ GLint glMode(FogMode mode) {
 
 float fogCoordinate(const Vec3& eye) {
   if (mistake("FogCoordinateRadial")) return std::sqrt(glm::dot(eye, eye));  // the true distance, not GL's |z|
+  if (mistake("FogCoordinateSigned")) return eye.z;  // negative in front of the eye: no fog at all
   return std::fabs(eye.z);
 }
 
@@ -43,7 +44,7 @@ float fogFactor(const Fog& fog, float c) {
     case FogMode::Linear: {
       // Mesa's multiplier of c, -1 / (end - start), is 1 when end == start.
       const float span = fog.end - fog.start;
-      f = span == 0 ? c - fog.end : (fog.end - c) / span;
+      f = span == 0 ? c - fog.end : mistake("FogLinearReversed") ? (c - fog.start) / span : (fog.end - c) / span;
       break;
     }
     case FogMode::Exp: f = std::exp(-fog.density * c); break;

@@ -10,6 +10,7 @@
 #include <functional>
 #include <regex>
 #include <set>
+#include <sstream>
 #include <vector>
 
 using namespace e2e;
@@ -383,6 +384,60 @@ TEST(Mistakes, CubeMapFacesInReverseFailsOnlyGlCubeBackgrounds) {
   expectFailsExactlyWhere("CubeMapFacesInReverse", [](const auto& s) { return drawnByGl(s) && s.background_cube_map; });
 }
 
+// The second mistake of a task: each task's classics, so that an independently
+// written bug finds its own name (docs/mistakes.md).
+TEST(Mistakes, ReflectWithoutFactorTwoFailsOnlyPhongModelScenes) {
+  expectFailsExactlyWhere("ReflectWithoutFactorTwo", [](const shadelab::Scene& s) {
+    return shadesInCpp(s) && s.specular_model == shadelab::ex02::SpecularModel::Phong && hasSpecular(s);
+  });
+}
+TEST(Mistakes, BlinnUsesLightNotHalfFailsOnlyBlinnSpecularScenes) {
+  expectFailsExactlyWhere("BlinnUsesLightNotHalf", [](const shadelab::Scene& s) {
+    return shadesInCpp(s) && s.specular_model == shadelab::ex02::SpecularModel::Blinn && hasSpecular(s) &&
+           any(s, [](const auto& o) { return o.material.shininess != 0; });
+  });
+}
+TEST(Mistakes, AttenuationNotInvertedFailsOnlyCppAttenuatedLights) {
+  expectFailsExactlyWhere("AttenuationNotInverted", [](const shadelab::Scene& s) {
+    return shadesInCpp(s) && anyLight(s, [](const auto& l) {
+             return positional(l) && (l.constant_attenuation != 1 || l.linear_attenuation != 0 || l.quadratic_attenuation != 0);
+           });
+  });
+}
+TEST(Mistakes, SpotConeInvertedFailsOnlyCppSpotScenes) {
+  expectFailsExactlyWhere("SpotConeInverted", [](const shadelab::Scene& s) { return shadesInCpp(s) && anyLight(s, isSpot); });
+}
+TEST(Mistakes, LightVectorReversedFailsOnlyCppPositionalLights) {
+  expectFailsExactlyWhere("LightVectorReversed",
+                          [](const shadelab::Scene& s) { return shadesInCpp(s) && anyLight(s, positional); });
+}
+TEST(Mistakes, LightAmbientMissingFailsOnlyCppLightsWithAnAmbient) {
+  expectFailsExactlyWhere("LightAmbientMissing", [](const shadelab::Scene& s) {
+    return shadesInCpp(s) && anyLight(s, [](const auto& l) { return nonZero(l.ambient); }) &&
+           any(s, [](const auto& o) { return nonZero(o.material.ambient); });
+  });
+}
+TEST(Mistakes, MirroredRepeatStartsMirroredFailsOnlyCppMirroredTextures) {
+  expectFailsExactlyWhere("MirroredRepeatStartsMirrored", [](const shadelab::Scene& s) {
+    return samplesInCpp(s, [](const auto& t) {
+      return t.wrap_s == shadelab::WrapMode::MirroredRepeat || t.wrap_t == shadelab::WrapMode::MirroredRepeat;
+    });
+  });
+}
+TEST(Mistakes, WrapModeNotSetFailsOnlyGlTexturesThatDoNotRepeat) {
+  expectFailsExactlyWhere("WrapModeNotSet", [](const auto& s) {
+    return texturedByGl(s) && any(s, [](const auto& o) {
+             return o.texture && (o.texture->sampler.wrap_s != shadelab::WrapMode::Repeat ||
+                                  o.texture->sampler.wrap_t != shadelab::WrapMode::Repeat);
+           });
+  });
+}
+TEST(Mistakes, FogLinearReversedFailsOnlyCppLinearFog) {
+  expectFailsExactlyWhere("FogLinearReversed",
+                          [](const auto& s) { return fogsInCppWith(s, shadelab::ex04::FogMode::Linear); });
+}
+TEST(Mistakes, FogCoordinateSignedFailsOnlyCppFogScenes) { expectFailsExactlyWhere("FogCoordinateSigned", fogsInCpp); }
+
 // The names the solution files test with mistake("Name"), each once.
 std::set<std::string> mistakesInSolutions() {
   std::set<std::string> names;
@@ -419,7 +474,7 @@ TEST(Mistakes, CatalogueSolutionsModulesAndTestsAgree) {
   }
   EXPECT_EQ(in_solutions, std::set<std::string>(in_json.begin(), in_json.end()))
       << "the solutions' mistake(\"Name\") tests and mistakes.json name different mistakes";
-  EXPECT_GE(in_json.size(), 46u);
+  EXPECT_GE(in_json.size(), 50u);
 
   const std::set<std::string> names(in_json.begin(), in_json.end());
   for (const auto& file : fs::directory_iterator(fs::path(SHADELAB_BUILD_DIR) / "modules")) {
@@ -436,4 +491,23 @@ TEST(Mistakes, CatalogueSolutionsModulesAndTestsAgree) {
       if (test.rfind(name + "Fails", 0) == 0) tested.insert(name);
   }
   for (const auto& name : names) EXPECT_TRUE(tested.count(name)) << name << " has no Mistakes." << name << "Fails... test";
+}
+
+// docs/mistakes.md's look-alikes table is what the stored images say today:
+// every pair `refs lookalikes` finds, with the scene that tells them apart.
+TEST(Mistakes, DocsListEveryLookAlikePair) {
+  if (!haveSolutions()) GTEST_SKIP() << "no solutions/ (student kit)";
+  const CommandResult run = runShadelab("refs lookalikes");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  std::ifstream in(fs::path(SHADELAB_SOURCE_ROOT) / "docs" / "mistakes.md");
+  const std::string docs(std::istreambuf_iterator<char>(in), {});
+  std::istringstream rows(run.output);
+  int pairs = 0;
+  for (std::string row; std::getline(rows, row);) {
+    if (!row.starts_with("| `")) continue;
+    ++pairs;
+    EXPECT_NE(docs.find(row), std::string::npos)
+        << "docs/mistakes.md lacks this look-alike row (paste the output of `shadelab refs lookalikes`):\n" << row;
+  }
+  EXPECT_GT(pairs, 0) << "no look-alikes at all? " << run.output;
 }

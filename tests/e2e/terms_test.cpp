@@ -21,9 +21,7 @@ TEST(Terms, AnOverflowingSpecularIsBlamedOnTheSpecularTermAlone) {
     ASSERT_EQ(scene["terms"].size(), 4u) << scene.dump();
     for (const auto& t : scene["terms"])
       EXPECT_EQ(t["matches"], t["term"] != "specular") << t.dump();
-    EXPECT_NE(scene["message"].get<std::string>().find("wrong term: specular; right: emission, ambient, diffuse"),
-              std::string::npos)
-        << scene["message"];
+    EXPECT_EQ(scene["term_summary"], "wrong term: specular; right: emission, ambient, diffuse") << scene.dump();
   }
   fs::remove_all(dir);
 }

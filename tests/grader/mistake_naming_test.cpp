@@ -173,3 +173,17 @@ TEST(MistakeNaming, OfTwoLookAlikesTheOneThatExplainsMoreScenesIsNamed) {
   EXPECT_EQ(run.grades[0].mistake->mistake.name, "DarkSquare");
   EXPECT_TRUE(run.grades[0].mistake->look_alikes.empty()) << describeMistake(*run.grades[0].mistake);
 }
+
+TEST(MistakeNaming, OfTwoLookAlikesTheOneCloseOnMoreScenesIsNamed) {
+  NamingRun run;
+  run.mistake("s1", kDark, picture(0.5f, 0.0f));
+  run.mistake("s1", kAlsoDark, picture(0.5f, 0.0f));
+  run.mistake("s2", kDark, picture(0.25f, 0.0f));
+  run.mistake("s2", kAlsoDark, picture(0.25f, 0.08f));  // both fail s2, AlsoDark a little differently
+  run.scene("s1", picture(0.5f), picture(0.5f, 0.0f));
+  run.scene("s2", picture(0.25f), picture(0.25f, 0.0f));  // DarkSquare's image exactly, AlsoDark's only nearly
+  run.name();
+  ASSERT_TRUE(run.grades[0].mistake);
+  EXPECT_EQ(run.grades[0].mistake->mistake.name, "DarkSquare");
+  EXPECT_TRUE(run.grades[0].mistake->look_alikes.empty()) << describeMistake(*run.grades[0].mistake);
+}

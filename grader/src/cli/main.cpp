@@ -9,6 +9,7 @@
 #include "shadelab/grader/grade.h"
 #include "shadelab/grader/gradescope_export.h"
 #include "shadelab/grader/kit.h"
+#include "shadelab/grader/lookalikes.h"
 #include "shadelab/grader/refs.h"
 #include "shadelab/grader/report.h"
 #include "shadelab/grader/sweep.h"
@@ -370,6 +371,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> refs_patterns, refs_kinds, refs_mistakes;
   auto* refs_update = refs->add_subcommand("update", "regenerate references from the solutions");
   auto* refs_check = refs->add_subcommand("check", "fail when a stored reference and the solutions disagree");
+  auto* refs_lookalikes = refs->add_subcommand(
+      "lookalikes", "pairs of known mistakes that render a scene the same, and the scene that tells them apart");
+  addRoot(refs_lookalikes, common);
   for (auto* cmd : {refs_update, refs_check}) {
     cmd->add_option("--scenes", refs_patterns, "only these scenes (shell patterns)");
     cmd->add_option("--only", refs_kinds, "only these kinds (default: all; timings are the solutions' render times)")
@@ -423,6 +427,7 @@ int main(int argc, char** argv) {
                         refs_mistakes};
     if (*refs_update) return updateReferences(options, std::cout);
     if (*refs_check) return checkReferences(options, std::cout);
+    if (*refs_lookalikes) return printLookAlikes(common.root, std::cout);
   } catch (const SceneError& e) {
     std::cerr << e.what() << "\n";
     return 2;

@@ -299,7 +299,7 @@ GradeRun grade(const GradeOptions& options) {
   // Consistent or silent, against the stored scenes a student can look at too.
   nameMistakes(run.scenes, discoverScenes(options.root, options.include_held_out), !options.unit_tests_dir.empty());
   for (auto& g : run.scenes)
-    if (const std::string terms = termSummary(g.terms); !terms.empty()) g.message += "; " + terms;
+    g.term_summary = termSummary(g.terms);
   attachReferenceTimes(run);
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return run;

@@ -2,6 +2,7 @@
 #include "shadelab/grader/mistake_naming.h"
 
 #include "shadelab/grader/localise.h"
+#include "shadelab/grader/lookalikes.h"
 #include "shadelab/grader/terms.h"
 
 #include <algorithm>
@@ -36,21 +37,37 @@ const MistakeCandidate* candidate(const SceneGrade& g, const std::string& mistak
   return nullptr;
 }
 
-// The failing scenes a mistake explains, or nothing when the code's results
-// contradict it: it would fail a scene this code passes, or a scene this code
-// fails differently.
-std::optional<std::set<std::size_t>> explained(const std::string& mistake, const std::vector<SceneGrade>& grades,
-                                               StoredImages& stored) {
-  std::set<std::size_t> scenes;
+bool contains(const std::set<std::size_t>& big, const std::set<std::size_t>& small) {
+  return std::includes(big.begin(), big.end(), small.begin(), small.end());
+}
+
+// What a mistake explains over the run: the failing scenes it accounts for,
+// and those of them where the code's image is close to its image.
+struct Explanation {
+  std::set<std::size_t> scenes, close;
+  // At least as much on both counts, and more on one: the better explanation.
+  bool betterThan(const Explanation& o) const {
+    return contains(scenes, o.scenes) && contains(close, o.close) &&
+           (scenes.size() > o.scenes.size() || close.size() > o.close.size());
+  }
+};
+
+// What a mistake explains, or nothing when the code's results contradict it:
+// it would fail a scene this code passes, or a scene this code fails differently.
+std::optional<Explanation> explained(const std::string& mistake, const std::vector<SceneGrade>& grades,
+                                     StoredImages& stored) {
+  Explanation e;
   for (std::size_t i = 0; i < grades.size(); ++i) {
     if (!stored.fails(grades[i].entry, mistake)) continue;
     if (passed(grades[i].status)) return std::nullopt;
     if (grades[i].status != Status::Fail) continue;  // it did not render: no evidence either way
-    if (!candidate(grades[i], mistake)) return std::nullopt;
-    scenes.insert(i);
+    const MistakeCandidate* c = candidate(grades[i], mistake);
+    if (!c) return std::nullopt;
+    e.scenes.insert(i);
+    if (c->close) e.close.insert(i);
   }
-  if (scenes.empty()) return std::nullopt;
-  return scenes;
+  if (e.scenes.empty()) return std::nullopt;
+  return e;
 }
 
 // The term breakdown's wrong terms are all ones the mistake can change.
@@ -66,28 +83,12 @@ bool sameImage(const SceneGrade& g, const std::string& a, const std::string& b) 
   return compareImages(readImage(mistakeReference(g.entry, a)), readImage(mistakeReference(g.entry, b)), g.tolerance).passed;
 }
 
-bool strictlyContains(const std::set<std::size_t>& big, const std::set<std::size_t>& small) {
-  return big.size() > small.size() && std::includes(big.begin(), big.end(), small.begin(), small.end());
-}
-
-// A scene one of the two fails and the other does not, public scenes first;
-// else one of the run's scenes both fail differently.
-std::string separatingScene(const std::string& a, const std::string& b, const std::vector<SceneEntry>& entries,
-                            const std::vector<SceneGrade>& grades, StoredImages& stored) {
-  for (Visibility v : {Visibility::Public, Visibility::Hidden})
-    for (const auto& e : entries)
-      if (e.visibility == v && stored.fails(e, a) != stored.fails(e, b)) return e.id();
-  for (const auto& g : grades)
-    if (stored.fails(g.entry, a) && stored.fails(g.entry, b) && !sameImage(g, a, b)) return g.entry.id();
-  return "";
-}
-
 }  // namespace
 
 void nameMistakes(std::vector<SceneGrade>& grades, const std::vector<SceneEntry>& stored_entries, bool unit_tests_ran) {
   StoredImages stored;
-  std::map<std::string, std::optional<std::set<std::size_t>>> evidence;  // per mistake, over the whole run
-  const auto explains = [&](const std::string& m) -> const std::optional<std::set<std::size_t>>& {
+  std::map<std::string, std::optional<Explanation>> evidence;  // per mistake, over the whole run
+  const auto explains = [&](const std::string& m) -> const std::optional<Explanation>& {
     auto it = evidence.find(m);
     if (it == evidence.end()) it = evidence.emplace(m, explained(m, grades, stored)).first;
     return it->second;
@@ -102,19 +103,19 @@ void nameMistakes(std::vector<SceneGrade>& grades, const std::vector<SceneEntry>
         options.push_back(&c);
     if (options.empty()) continue;
     // The best image and the options whose image here is the same; of those,
-    // one that explains strictly more of the failing scenes is the better explanation.
+    // one that explains more of the run, or more of it closely, is the better explanation.
     std::vector<const MistakeCandidate*> alike{options.front()}, kept;
     for (std::size_t k = 1; k < options.size(); ++k)
       if (sameImage(g, options.front()->mistake.name, options[k]->mistake.name)) alike.push_back(options[k]);
     for (const MistakeCandidate* a : alike)
       if (std::none_of(alike.begin(), alike.end(), [&](const MistakeCandidate* b) {
-            return strictlyContains(*explains(b->mistake.name), *explains(a->mistake.name));
+            return explains(b->mistake.name)->betterThan(*explains(a->mistake.name));
           }))
         kept.push_back(a);
     MistakeMatch match{kept.front()->mistake, kept.front()->failing_fraction, {}};
     for (std::size_t k = 1; k < kept.size(); ++k)
       match.look_alikes.push_back(
-          {kept[k]->mistake, separatingScene(kept.front()->mistake.name, kept[k]->mistake.name, stored_entries, grades, stored)});
+          {kept[k]->mistake, sceneTellingApart(kept.front()->mistake.name, kept[k]->mistake.name, stored_entries)});
     g.mistake = std::move(match);
   }
 }

@@ -26,6 +26,7 @@ nlohmann::json gradescopeJson(const GradeRun& run) {
       output += "\n" + (s.localisation.look_at.empty() ? "" : "Look at " + s.localisation.look_at + ": ") +
                 s.localisation.explanation;
     if (s.mistake) output += "\n" + describeMistake(*s.mistake);
+    if (!s.term_summary.empty()) output += "\nTerm by term: " + s.term_summary;
     if (!s.roles.tests.empty()) output += "\nThis scene tests: " + joinCalls(s.roles.tests);
     if (!s.roles.also_calls.empty()) output += "\nIt also calls: " + joinCalls(s.roles.also_calls);
     tests.push_back({{"name", s.entry.id() + (s.title.empty() ? "" : ": " + s.title)},

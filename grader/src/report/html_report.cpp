@@ -227,6 +227,7 @@ class Page {
              << "</i>";
       out_ << "</p>\n";
     }
+    if (!s.term_summary.empty()) out_ << "<p class=\"terms\"><b>Term by term:</b> " << esc(s.term_summary) << "</p>\n";
     for (const auto& e : s.gl_errors) out_ << "<p class=\"reason\">GL reported " << esc(e) << "</p>\n";
     if (s.numeric.any())
       out_ << "<p class=\"reason\">Your output held " << s.numeric.nan << " NaN, " << s.numeric.inf << " infinite and "

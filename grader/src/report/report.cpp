@@ -90,6 +90,7 @@ void printTable(const GradeRun& run, std::ostream& out) {
                                                : "the scene " + other.separating_scene + " tells these two apart")
             << "\n";
     }
+    if (!s.term_summary.empty()) out << "    " << s.term_summary << "\n";
     for (const auto& e : s.gl_errors) out << "    GL reported " << e << " during the student's calls\n";
     if (s.numeric.any())
       out << "    your output had " << s.numeric.nan << " NaN, " << s.numeric.inf << " infinite and " << s.numeric.negative
@@ -148,7 +149,7 @@ nlohmann::json toJson(const GradeRun& run) {
         {"id", s.entry.id()}, {"exercise", s.entry.exercise}, {"name", s.entry.name}, {"title", s.title},
         {"file", s.entry.file.string()}, {"visibility", s.entry.visibility == Visibility::Public ? "public" : "hidden"},
         {"functions", s.functions}, {"tests", s.roles.tests}, {"also_calls", s.roles.also_calls},
-        {"status", toString(s.status)}, {"message", s.message},
+        {"status", toString(s.status)}, {"message", s.message}, {"term_summary", s.term_summary},
         {"points", s.points}, {"max_points", s.max_points}, {"render_ms", s.render_ms},
         {"reference_render_ms", s.reference_render_ms > 0 ? nlohmann::json(s.reference_render_ms) : nlohmann::json()},
         {"tolerance", toleranceJson(s.tolerance)}, {"metrics", comparisonJson(s.comparison)},

@@ -68,6 +68,7 @@ struct SceneGrade {
   std::vector<std::string> gl_errors;
   NumericIssues numeric;
   std::vector<TermCheck> terms;           // failing lit scenes only
+  std::string term_summary;               // which terms differ, in words ("" = no breakdown)
   std::vector<MistakeCandidate> mistake_candidates;  // failing scenes: stored mistake images it resembles
   std::optional<MistakeMatch> mistake;    // failing scenes: the known mistake named (mistake_naming.h)
   Localisation localisation;              // failing scenes
