@@ -55,6 +55,7 @@ Vec3 reflect(const Vec3& l, const Vec3& n) {
 
 float lambert(const Vec3& n, const Vec3& l) {
   if (mistake("LambertNotClamped")) return glm::dot(n, l);  // a negative diffuse darkens the ambient
+  if (mistake("LambertAbsoluteValue")) return std::abs(glm::dot(n, l));  // the far side lit as the near one
   return std::max(glm::dot(n, l), 0.0f);
 }
 
@@ -184,7 +185,7 @@ void setLight(int index, const Light& light) {
 void setMaterial(const Material& m) {
   glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, &m.ambient[0]);
   glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, &m.diffuse[0]);
-  glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, &m.specular[0]);
+  if (!mistake("SpecularMaterialNotSet")) glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, &m.specular[0]);
   glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, &m.emission[0]);
   if (!mistake("ShininessNotSet")) glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, m.shininess);
 }

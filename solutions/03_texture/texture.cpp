@@ -143,7 +143,7 @@ Texture halveTexture(const Texture& level) {
 float levelOfDetail(const Vec2& dx, const Vec2& dy, int width, int height) {
   const float rx = std::hypot(dx.x * width, dx.y * height), ry = std::hypot(dy.x * width, dy.y * height);
   if (mistake("LevelOfDetailWithoutLog2")) return std::max(rx, ry);
-  return std::log2(std::max(rx, ry));
+  return std::log2(mistake("LevelOfDetailMinInsteadOfMax") ? std::min(rx, ry) : std::max(rx, ry));
 }
 
 Color4 sampleTexture(const std::vector<Texture>& levels, const SamplerState& s, const Vec2& given,

@@ -67,7 +67,7 @@ Color4 applyFog(const Color4& color, const Color4& fog_color, float f) {
 void setFog(const Fog& fog) {
   glEnable(GL_FOG);
   if (!mistake("FogModeNotSet")) glFogi(GL_FOG_MODE, glMode(fog.mode));  // GL's default is GL_EXP
-  glFogf(GL_FOG_DENSITY, fog.density);
+  if (!mistake("FogDensityNotSet")) glFogf(GL_FOG_DENSITY, fog.density);  // GL's default is 1
   glFogf(GL_FOG_START, fog.start);
   glFogf(GL_FOG_END, fog.end);
   glFogfv(GL_FOG_COLOR, &fog.color[0]);

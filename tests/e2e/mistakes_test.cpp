@@ -438,6 +438,21 @@ TEST(Mistakes, FogLinearReversedFailsOnlyCppLinearFog) {
 }
 TEST(Mistakes, FogCoordinateSignedFailsOnlyCppFogScenes) { expectFailsExactlyWhere("FogCoordinateSigned", fogsInCpp); }
 
+TEST(Mistakes, LambertAbsoluteValueFailsOnlyCppLitScenes) { expectFailsExactlyWhere("LambertAbsoluteValue", shadesInCpp); }
+TEST(Mistakes, SpecularMaterialNotSetFailsOnlySpecularGlScenes) {
+  expectFailsExactlyWhere("SpecularMaterialNotSet", [](const auto& s) { return litByGl(s) && hasSpecular(s); });
+}
+TEST(Mistakes, LevelOfDetailMinInsteadOfMaxFailsOnlyCppTexturedScenes) {
+  expectFailsExactlyWhere("LevelOfDetailMinInsteadOfMax", [](const shadelab::Scene& s) {
+    return cubeBackgroundInCpp(s) || samplesInCpp(s, [](const auto&) { return true; });
+  });
+}
+TEST(Mistakes, FogDensityNotSetFailsOnlyGlExpFogOfAnotherDensity) {
+  expectFailsExactlyWhere("FogDensityNotSet", [](const auto& s) {
+    return drawnByGl(s) && s.fog && s.fog->mode != shadelab::ex04::FogMode::Linear && s.fog->density != 1;
+  });
+}
+
 // The names the solution files test with mistake("Name"), each once.
 std::set<std::string> mistakesInSolutions() {
   std::set<std::string> names;
@@ -474,7 +489,7 @@ TEST(Mistakes, CatalogueSolutionsModulesAndTestsAgree) {
   }
   EXPECT_EQ(in_solutions, std::set<std::string>(in_json.begin(), in_json.end()))
       << "the solutions' mistake(\"Name\") tests and mistakes.json name different mistakes";
-  EXPECT_GE(in_json.size(), 50u);
+  EXPECT_GE(in_json.size(), 60u);
 
   const std::set<std::string> names(in_json.begin(), in_json.end());
   for (const auto& file : fs::directory_iterator(fs::path(SHADELAB_BUILD_DIR) / "modules")) {
