@@ -155,14 +155,14 @@ Mat3 normalMatrix(const Mat4& modelview) {
 }
 
 void enableLighting(int light_count) {
-  glEnable(GL_LIGHTING);
+  if (!mistake("LightingNotEnabled")) glEnable(GL_LIGHTING);  // without it GL draws the current colour
   for (int i = 0; i < light_count; ++i) glEnable(GL_LIGHT0 + i);
   if (!mistake("NormalizeNotEnabled")) glEnable(GL_NORMALIZE);
 }
 
 void setLightModel(const LightModel& model) {
   glLightModelfv(GL_LIGHT_MODEL_AMBIENT, &model.ambient[0]);
-  glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, model.local_viewer ? GL_TRUE : GL_FALSE);
+  if (!mistake("LocalViewerNotSet")) glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, model.local_viewer ? GL_TRUE : GL_FALSE);
   if (!mistake("TwoSideIgnored")) glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, model.two_side ? GL_TRUE : GL_FALSE);
 }
 
@@ -176,7 +176,7 @@ void setLight(int index, const Light& light) {
   glLightfv(id, GL_SPECULAR, &light.specular[0]);
   glLightfv(id, GL_SPOT_DIRECTION, &light.spot_direction[0]);
   glLightf(id, GL_SPOT_EXPONENT, light.spot_exponent);
-  glLightf(id, GL_SPOT_CUTOFF, light.spot_cutoff);
+  if (!mistake("SpotCutoffNotSet")) glLightf(id, GL_SPOT_CUTOFF, light.spot_cutoff);  // GL's default 180: no cone
   glLightf(id, GL_CONSTANT_ATTENUATION, light.constant_attenuation);
   glLightf(id, GL_LINEAR_ATTENUATION, light.linear_attenuation);
   glLightf(id, GL_QUADRATIC_ATTENUATION, light.quadratic_attenuation);

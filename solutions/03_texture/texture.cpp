@@ -176,6 +176,7 @@ int nearestPowerOfTwo(int n) {
     return static_cast<int>(power);
   }
   while (power * 2 <= n) power *= 2;
+  if (mistake("NearestPowerOfTwoAlwaysDown")) return static_cast<int>(power);  // the power below, never the next
   return static_cast<int>(2LL * n >= 3 * power ? power * 2 : power);
 }
 

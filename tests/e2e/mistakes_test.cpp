@@ -453,6 +453,20 @@ TEST(Mistakes, FogDensityNotSetFailsOnlyGlExpFogOfAnotherDensity) {
   });
 }
 
+TEST(Mistakes, LightingNotEnabledFailsOnlyLitGlScenes) { expectFailsExactlyWhere("LightingNotEnabled", litByGl); }
+TEST(Mistakes, LocalViewerNotSetFailsOnlyGlLocalViewerSpecular) {
+  expectFailsExactlyWhere("LocalViewerNotSet",
+                          [](const auto& s) { return litByGl(s) && s.light_model.local_viewer && hasSpecular(s); });
+}
+TEST(Mistakes, SpotCutoffNotSetFailsOnlyGlSpotScenes) {
+  expectFailsExactlyWhere("SpotCutoffNotSet", [](const auto& s) { return litByGl(s) && anyLight(s, isSpot); });
+}
+TEST(Mistakes, NearestPowerOfTwoAlwaysDownFailsOnlyRescaledTextures) {
+  expectFailsExactlyWhere("NearestPowerOfTwoAlwaysDown", [](const shadelab::Scene& s) {
+    return any(s, [](const auto& o) { return o.texture && o.texture->rescale_to_power_of_two; });
+  });
+}
+
 // The names the solution files test with mistake("Name"), each once.
 std::set<std::string> mistakesInSolutions() {
   std::set<std::string> names;
@@ -489,7 +503,7 @@ TEST(Mistakes, CatalogueSolutionsModulesAndTestsAgree) {
   }
   EXPECT_EQ(in_solutions, std::set<std::string>(in_json.begin(), in_json.end()))
       << "the solutions' mistake(\"Name\") tests and mistakes.json name different mistakes";
-  EXPECT_GE(in_json.size(), 60u);
+  EXPECT_GE(in_json.size(), 64u);
 
   const std::set<std::string> names(in_json.begin(), in_json.end());
   for (const auto& file : fs::directory_iterator(fs::path(SHADELAB_BUILD_DIR) / "modules")) {
