@@ -18,6 +18,13 @@ constexpr const char* kSummaryKey = "shadelab:mistake_summary";
 constexpr const char* kHintKey = "shadelab:mistake_hint";
 constexpr const char* kTermsKey = "shadelab:mistake_terms";  // comma-separated; "" = none
 
+// Close: at most this share of the failing pixels against the reference, and under 1%.
+constexpr double kCloseFailingShare = 0.25;
+// Nearer: at most this share of the RMSE against the reference. A judgement
+// (docs/mistakes.md, "Naming a mistake"): lower names fewer variants, higher
+// risks naming a different bug of the same function that moves the image the same way.
+constexpr double kNearerRmseShare = 0.5;
+
 bool isTermName(const std::string& name) {
   return std::any_of(kTerms.begin(), kTerms.end(), [&](Term t) { return name == toString(t); });
 }
@@ -108,9 +115,9 @@ std::vector<MistakeCandidate> mistakeCandidates(const Image& actual, const Compa
     if (file.path().extension() != ".png" || stem.rfind(prefix, 0) != 0) continue;
     if (stem.find('.', prefix.size()) != std::string::npos) continue;  // another scene's name with a dot
     const Comparison c = compareImages(actual, readImage(file.path()), tolerance);
-    const bool close = c.passed || (c.failing_fraction <= 0.25 * against_reference.failing_fraction &&
+    const bool close = c.passed || (c.failing_fraction <= kCloseFailingShare * against_reference.failing_fraction &&
                                     c.failing_fraction < 0.01);
-    const bool nearer = c.same_size && c.rmse <= 0.5 * against_reference.rmse;
+    const bool nearer = c.same_size && c.rmse <= kNearerRmseShare * against_reference.rmse;
     if (!close && !nearer) continue;
     found.push_back({stampedMistake(file.path(), stem.substr(prefix.size()), catalogue), c.failing_fraction, close, nearer});
   }
