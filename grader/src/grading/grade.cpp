@@ -215,7 +215,9 @@ GradeRun grade(const GradeOptions& options) {
   run.implementation = options.implementation;
   run.held_out_included = options.include_held_out;
   run.isolation = isolationFor(options.workers);
-  const auto entries = filterScenes(discoverScenes(options.root, options.include_held_out), options.patterns);
+  // All the scenes a student may look at (mistake naming cites them), and those graded.
+  const auto discovered = discoverScenes(options.root, options.include_held_out);
+  const auto entries = filterScenes(discovered, options.patterns);
   const std::vector<KnownMistake> catalogue = loadMistakeCatalogue(options.root);
   std::vector<Scene> scenes;
   std::vector<Grading> gradings;
@@ -297,7 +299,7 @@ GradeRun grade(const GradeOptions& options) {
   run.localisation_renders = localiseFailures(run.scenes, scenes, run.unit_groups, options);
   lap("localisation");
   // Consistent or silent, against the stored scenes a student can look at too.
-  nameMistakes(run.scenes, discoverScenes(options.root, options.include_held_out), !options.unit_tests_dir.empty());
+  nameMistakes(run.scenes, discovered, !options.unit_tests_dir.empty());
   for (auto& g : run.scenes)
     g.term_summary = termSummary(g.terms);
   attachReferenceTimes(run);

@@ -11,7 +11,6 @@
 
 namespace shadelab::grader {
 
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -19,14 +18,16 @@ namespace {
 class StoredImages {
  public:
   bool fails(const SceneEntry& entry, const std::string& mistake) {
-    const fs::path file = mistakeReference(entry, mistake);
-    auto it = known_.find(file);
-    if (it == known_.end()) it = known_.emplace(file, fs::exists(file)).first;
-    return it->second;
+    auto it = stored_.find(entry.id());
+    if (it == stored_.end()) {
+      const std::vector<std::string> names = storedMistakes(entry);
+      it = stored_.emplace(entry.id(), std::set<std::string>(names.begin(), names.end())).first;
+    }
+    return it->second.count(mistake) > 0;
   }
 
  private:
-  std::map<fs::path, bool> known_;
+  std::map<std::string, std::set<std::string>> stored_;  // per scene id
 };
 
 bool passed(Status s) { return s == Status::Pass || s == Status::Warn; }

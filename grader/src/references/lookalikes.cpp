@@ -11,22 +11,6 @@ namespace shadelab::grader {
 
 namespace fs = std::filesystem;
 
-namespace {
-// The mistakes stored for a scene: refs/mistakes/<scene>.<Mistake>.png.
-std::vector<std::string> storedMistakes(const SceneEntry& entry) {
-  std::vector<std::string> names;
-  std::error_code error;
-  const std::string prefix = entry.name + ".";
-  for (const auto& file : fs::directory_iterator(mistakesFolder(entry), error)) {
-    const std::string stem = file.path().stem().string();
-    if (file.path().extension() == ".png" && stem.rfind(prefix, 0) == 0 && stem.find('.', prefix.size()) == std::string::npos)
-      names.push_back(stem.substr(prefix.size()));
-  }
-  std::sort(names.begin(), names.end());
-  return names;
-}
-}  // namespace
-
 std::string sceneTellingApart(const std::string& a, const std::string& b, const std::vector<SceneEntry>& entries) {
   for (Visibility v : {Visibility::Public, Visibility::Hidden})
     for (const auto& e : entries)

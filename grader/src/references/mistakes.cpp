@@ -43,18 +43,17 @@ std::vector<std::string> splitTerms(const std::string& text) {
   return terms;
 }
 
-// The mistake a stored image shows: the catalogue's entry when it has one, else the image's stamp.
-KnownMistake stampedMistake(const fs::path& image, const std::string& fallback_name,
-                            const std::vector<KnownMistake>& catalogue) {
+// The mistake a stored image shows: the catalogue's entry when it has one
+// (instructor side), else the image's stamp (the kit), read only then.
+KnownMistake stampedMistake(const fs::path& image, const std::string& name, const std::vector<KnownMistake>& catalogue) {
+  const auto known = std::find_if(catalogue.begin(), catalogue.end(), [&](const KnownMistake& m) { return m.name == name; });
+  if (known != catalogue.end()) return *known;
   const ImageMetadata meta = readImageMetadata(image);
   const auto get = [&](const char* key) -> std::optional<std::string> {
     const auto it = meta.find(key);
     return it == meta.end() ? std::nullopt : std::optional(it->second);
   };
-  const std::string name = get(kNameKey).value_or(fallback_name);
-  const auto known = std::find_if(catalogue.begin(), catalogue.end(), [&](const KnownMistake& m) { return m.name == name; });
-  if (known != catalogue.end()) return *known;
-  KnownMistake m{name, get(kSummaryKey).value_or(""), get(kHintKey).value_or(""), std::nullopt};
+  KnownMistake m{get(kNameKey).value_or(name), get(kSummaryKey).value_or(""), get(kHintKey).value_or(""), std::nullopt};
   if (const auto terms = get(kTermsKey)) m.terms = splitTerms(*terms);
   return m;
 }
@@ -103,23 +102,32 @@ ImageMetadata mistakeMetadata(const KnownMistake& mistake, const std::string& sc
   return meta;
 }
 
-std::vector<MistakeCandidate> mistakeCandidates(const Image& actual, const Comparison& against_reference,
-                                                const SceneEntry& entry, const Tolerance& tolerance,
-                                                const std::vector<KnownMistake>& catalogue) {
-  std::vector<MistakeCandidate> found;
+std::vector<std::string> storedMistakes(const SceneEntry& entry) {
+  std::vector<std::string> names;
   std::error_code error;
-  if (!fs::is_directory(mistakesFolder(entry), error)) return found;
   const std::string prefix = entry.name + ".";
   for (const auto& file : fs::directory_iterator(mistakesFolder(entry), error)) {
     const std::string stem = file.path().stem().string();
     if (file.path().extension() != ".png" || stem.rfind(prefix, 0) != 0) continue;
     if (stem.find('.', prefix.size()) != std::string::npos) continue;  // another scene's name with a dot
-    const Comparison c = compareImages(actual, readImage(file.path()), tolerance);
+    names.push_back(stem.substr(prefix.size()));
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::vector<MistakeCandidate> mistakeCandidates(const Image& actual, const Comparison& against_reference,
+                                                const SceneEntry& entry, const Tolerance& tolerance,
+                                                const std::vector<KnownMistake>& catalogue) {
+  std::vector<MistakeCandidate> found;
+  for (const std::string& name : storedMistakes(entry)) {
+    const fs::path file = mistakeReference(entry, name);
+    const Comparison c = compareImages(actual, readImage(file), tolerance);
     const bool close = c.passed || (c.failing_fraction <= kCloseFailingShare * against_reference.failing_fraction &&
                                     c.failing_fraction < 0.01);
     const bool nearer = c.same_size && c.rmse <= kNearerRmseShare * against_reference.rmse;
     if (!close && !nearer) continue;
-    found.push_back({stampedMistake(file.path(), stem.substr(prefix.size()), catalogue), c.failing_fraction, close, nearer});
+    found.push_back({stampedMistake(file, name, catalogue), c.failing_fraction, close, nearer});
   }
   std::sort(found.begin(), found.end(), [](const MistakeCandidate& a, const MistakeCandidate& b) {
     if (a.close != b.close) return a.close;

@@ -32,6 +32,8 @@ std::vector<KnownMistake> loadMistakeCatalogue(const std::filesystem::path& root
 
 std::filesystem::path mistakesFolder(const SceneEntry& entry);
 std::filesystem::path mistakeReference(const SceneEntry& entry, const std::string& mistake);
+// The mistakes with a stored image for the scene (those that fail it), in name order.
+std::vector<std::string> storedMistakes(const SceneEntry& entry);
 // Image metadata keys the stored mistake renders carry.
 ImageMetadata mistakeMetadata(const KnownMistake& mistake, const std::string& scene_id);
 
