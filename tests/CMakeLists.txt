@@ -73,6 +73,7 @@ shadelab_add_unit_test(ex02_unit_tests
   exercises/ex02_lighting/face_normal_test.cpp
   exercises/ex02_lighting/smooth_normals_test.cpp
   exercises/ex02_lighting/normal_matrix_test.cpp
+  exercises/ex02_lighting/color_material_test.cpp
   exercises/ex02_lighting/gl_track_test.cpp)
 shadelab_add_unit_test(ex03_unit_tests
   exercises/ex03_texture/wrap_index_test.cpp

@@ -91,6 +91,14 @@ Mat3 normalMatrix(const Mat4& modelview) {
   throw NotImplemented("EX2.10 normalMatrix");
 }
 
+Material colorMaterial(const Material& material, const Color4& color, ColorMaterialMode mode) {
+  // TODO(EX2.16): replace the parameter(s) `mode` names by color; None changes nothing.
+  (void)material;
+  (void)color;
+  (void)mode;
+  throw NotImplemented("EX2.16 colorMaterial");
+}
+
 void enableLighting(int light_count) {
   // TODO(EX2.11): glEnable(GL_LIGHTING), each GL_LIGHTi, GL_NORMALIZE.
   (void)light_count;
@@ -120,6 +128,12 @@ void drawLitMesh(const Mesh& mesh) {
   // TODO(EX2.15): glBegin; per index glNormal3f, glVertex3f; glEnd.
   (void)mesh;
   throw NotImplemented("EX2.15 drawLitMesh");
+}
+
+void setColorMaterial(ColorMaterialMode mode) {
+  // TODO(EX2.17): None: glDisable(GL_COLOR_MATERIAL); else glColorMaterial, then glEnable.
+  (void)mode;
+  throw NotImplemented("EX2.17 setColorMaterial");
 }
 
 }  // namespace shadelab::ex02

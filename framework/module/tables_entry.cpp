@@ -3,6 +3,9 @@
 // declarations (shadelab/module/exercises.h). Tables are filled by name, so
 // two functions of the same signature can never land in each other's slot.
 //
+// A function the sources do not define is a stub too (see the weak
+// declarations below).
+//
 // SHADELAB_STUBBED_EXERCISES (a bit mask, bit N for exercise N; default none)
 // fills those exercises' tables with stubs that throw NotImplemented, the
 // same as the exercise's own stub file, and refers to none of their
@@ -43,11 +46,25 @@ constexpr bool stubbed(unsigned number) { return ((SHADELAB_STUBBED_EXERCISES) >
 
 }  // namespace
 
+// Every function referred to weakly: a module whose sources lack a definition
+// (a file from before the function was added, a function deleted or declared
+// with another signature) still loads, and only that function's slot is a
+// stub, so only the scenes and unit tests that call it say "not implemented"
+// (docs/architecture.md §2). A strong undefined reference made dlopen refuse
+// the whole module, and every scene of the submission failed.
+#define SHADELAB_WEAK_DECLARATION(tag, name, track) __attribute__((weak)) decltype(name) name;
+#define SHADELAB_WEAK_DECLARATIONS(number, ns, Table, FUNCTIONS) \
+  namespace shadelab::ns {                                        \
+  FUNCTIONS(SHADELAB_WEAK_DECLARATION)                            \
+  }
+SHADELAB_EXERCISES(SHADELAB_WEAK_DECLARATIONS)
+
 // In a stubbed exercise the other branch is discarded: it odr-uses nothing, so
 // the module needs none of that exercise's definitions.
-#define SHADELAB_TABLE_ENTRY(tag, name, track)                   \
-  if constexpr (kStubbed) t.name = &Stub<#tag " " #name, decltype(&api::name)>::call; \
-  else t.name = &api::name;
+#define SHADELAB_TABLE_ENTRY(tag, name, track)                                          \
+  using Stub_##name = Stub<#tag " " #name, decltype(&api::name)>;                       \
+  if constexpr (kStubbed) t.name = &Stub_##name::call;                                  \
+  else t.name = &api::name != nullptr ? &api::name : &Stub_##name::call;
 #define SHADELAB_TABLE_ENTRY_POINT(number, ns, Table, FUNCTIONS)                                            \
   extern "C" __attribute__((visibility("default"))) const shadelab::Table* shadelab_##ns##_table() {        \
     static const shadelab::Table table = [] {                                                               \

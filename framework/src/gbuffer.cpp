@@ -2,6 +2,7 @@
 #include "gbuffer.h"
 
 #include "framebuffer.h"
+#include "lighting_setup.h"
 #include "shadelab/gl_context.h"
 
 #include <glm/gtc/type_ptr.hpp>
@@ -182,7 +183,7 @@ std::unique_ptr<float[], HugePageBuffer::Free> HugePageBuffer::allocate(std::siz
 std::array<bool, kTargetCount> targetsNeeded(const Scene& scene) {
   bool textured = false;
   for (const Object& o : scene.objects) textured = textured || o.texture.has_value();
-  return {true, true, !scene.lighting, scene.lighting || textured, textured};
+  return {true, true, !scene.lighting || usesColorMaterial(scene), scene.lighting || textured, textured};
 }
 
 GBuffer rasterizeGBuffer(const GlApi& gl, const Scene& scene, const std::function<Mat3(std::size_t)>& normal_matrix) {

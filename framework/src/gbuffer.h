@@ -65,7 +65,7 @@ struct GBuffer {
 // Normals are transformed by normal_matrix(object index): the framework's own
 // inverse transpose for unlit scenes, the student's normalMatrix (EX2.10) for lit ones.
 // Which targets a scene's shading reads: ids always; weights for unlit
-// colors; normals and facing for lighting; uv and derivatives for textures.
+// colors and colour material; normals and facing for lighting; uv and derivatives for textures.
 std::array<bool, kTargetCount> targetsNeeded(const Scene& scene);
 
 GBuffer rasterizeGBuffer(const GlApi& gl, const Scene& scene, const std::function<Mat3(std::size_t)>& normal_matrix);

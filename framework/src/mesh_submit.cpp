@@ -25,4 +25,14 @@ void submitMesh(const GlApi& gl, const Mesh& mesh, const std::vector<Color4>* co
   gl.glEnd();
 }
 
+void submitLitMesh(const GlApi& gl, const Mesh& mesh) {
+  gl.glBegin(beginMode(mesh.primitive));
+  for (std::uint32_t i : mesh.indices) {
+    gl.glColor4fv(&mesh.colors[i][0]);
+    gl.glNormal3fv(&mesh.normals[i][0]);
+    gl.glVertex3fv(&mesh.positions[i][0]);
+  }
+  gl.glEnd();
+}
+
 }  // namespace shadelab::detail

@@ -1,7 +1,8 @@
 // Framework internals: students need not read this.
 // The framework drawing a mesh itself through its own GL pointers (never plain
-// gl*, docs/architecture.md §2): the gouraud pipeline's per-vertex colors, and
-// objects with "draw": "framework" in the gl pipeline.
+// gl*, docs/architecture.md §2): the gouraud pipeline's per-vertex colors,
+// objects with "draw": "framework" in the gl pipeline, and lit objects whose
+// vertex colors colour material tracks.
 #pragma once
 
 #include "shadelab/api/mesh.h"
@@ -14,5 +15,9 @@ namespace shadelab::detail {
 // One glBegin/glEnd in the mesh's primitive mode, visiting mesh.indices in order;
 // each vertex with its colors[i] when `colors` is given, else in the current color.
 void submitMesh(const GlApi& gl, const Mesh& mesh, const std::vector<Color4>* colors = nullptr);
+
+// The same with a glNormal before each glVertex and the mesh's own colors: a lit
+// object of a colour-material scene, in the gl pipeline.
+void submitLitMesh(const GlApi& gl, const Mesh& mesh);
 
 }  // namespace shadelab::detail

@@ -41,12 +41,18 @@ void drawLit(const GlApi& gl, const Scene& scene, const Implementation& impl, co
   gl.glMatrixMode(GL_MODELVIEW);
   gl.glLoadMatrixf(glm::value_ptr(view));
   for (std::size_t i = 0; i < scene.lights.size(); ++i) ex.setLight(static_cast<int>(i), scene.lights[i]);
+  const bool color_material = usesColorMaterial(scene);
   for (const Object& object : scene.objects) {
     gl.glMatrixMode(GL_MODELVIEW);
     gl.glLoadMatrixf(glm::value_ptr(view * object.transform.matrix()));
+    // Before setMaterial: while GL_COLOR_MATERIAL is on, glMaterial leaves the
+    // tracked colors alone, so the previous object's mode must be off first.
+    if (color_material) ex.setColorMaterial(object.color_material.value_or(ColorMaterialMode::None));
     ex.setMaterial(object.material);
     if (object.texture)
       drawTextured(gl, object, impl.ex03());
+    else if (color_material)
+      submitLitMesh(gl, object.mesh);  // with its glColor per vertex, which drawLitMesh does not issue
     else
       ex.drawLitMesh(object.mesh);
   }

@@ -24,6 +24,7 @@ Image renderGouraudPipeline(const GlApi& gl, const Scene& original, const Implem
   beginFrame(gl, scene);
   gl.glShadeModel(scene.shade_model == ex01::ShadeModel::Flat ? GL_FLAT : GL_SMOOTH);
   const Mat4 view = scene.camera.viewMatrix();
+  const bool color_material = usesColorMaterial(scene);
 
   for (const Object& object : scene.objects) {
     const Mat4 modelview = view * object.transform.matrix();
@@ -35,9 +36,14 @@ Image renderGouraudPipeline(const GlApi& gl, const Scene& original, const Implem
       for (std::size_t v = 0; v < colors.size(); ++v) {
         const Vec4 eye = modelview * Vec4(mesh.positions[v], 1.0f);
         const Vec3 normal = mesh.normals.empty() ? Vec3(0, 0, 1) : mesh.normals[v];
-        colors[v] = !scene.lighting ? (mesh.colors.empty() ? object.color : mesh.colors[v])
+        const Color4 vertex_color = mesh.colors.empty() ? object.color : mesh.colors[v];
+        colors[v] = !scene.lighting ? vertex_color
                                     : ex.shade({Vec3(eye) / eye.w, normal_matrix * normal, front_facing},
-                                               object.material, lights, scene.light_model, scene.specular_model);
+                                               color_material ? ex.colorMaterial(object.material, vertex_color,
+                                                                                 object.color_material.value_or(
+                                                                                     ColorMaterialMode::None))
+                                                              : object.material,
+                                               lights, scene.light_model, scene.specular_model);
         if (scene.fog) colors[v] = fogged(impl.ex04(), *scene.fog, Vec3(eye) / eye.w, colors[v]);
       }
       return colors;

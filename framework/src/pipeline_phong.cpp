@@ -67,6 +67,7 @@ struct PixelShader {
   const std::vector<Light>& lights;
   const std::vector<std::optional<PreparedTexture>>& textures;
   const std::vector<Mat4>& eye_to_object;
+  bool color_material;
 
   Color4 operator()(const GBufferSample& s) const {
     const Color4 color = unfogged(s);
@@ -78,7 +79,7 @@ struct PixelShader {
     const auto& texture = textures[s.object];
     Color4 base;
     if (scene.lighting)
-      base = impl.ex02().shade({s.eye_position, s.eye_normal, s.front_facing}, object.material, lights,
+      base = impl.ex02().shade({s.eye_position, s.eye_normal, s.front_facing}, material(object, s), lights,
                                scene.light_model, scene.specular_model);
     else if (texture || object.draw == GlDraw::Framework)
       base = object.color;  // glColor, as the gl pipeline sets it
@@ -93,6 +94,16 @@ struct PixelShader {
     const float lambda = ex.levelOfDetail(s.duv_dx, s.duv_dy, level0.width, level0.height);
     const Color4 texel = ex.sampleTexture(texture->levels, texture->sampler, st, lambda);
     return ex.textureEnvironment(texture->env, glm::clamp(base, Color4(0), Color4(1)), texel);
+  }
+
+  // The material a lit pixel is shaded with: with colour material, the one the
+  // student's colorMaterial makes of the vertex colors interpolated to the pixel.
+  Material material(const Object& object, const GBufferSample& s) const {
+    if (!color_material) return object.material;
+    const auto& v = g.triangles[s.object][s.triangle].vertices;
+    const auto& c = object.mesh.colors;
+    const Color4 color = s.weights[0] * c[v[0]] + s.weights[1] * c[v[1]] + s.weights[2] * c[v[2]];
+    return impl.ex02().colorMaterial(object.material, color, object.color_material.value_or(ColorMaterialMode::None));
   }
 
   // A background pixel: the cube map seen along the pixel's view ray, or the clear color.
@@ -127,7 +138,7 @@ Image renderPhongPipeline(const GlApi& gl, const Scene& original, const Implemen
     faces.emplace();
     for (int f = 0; f < 6; ++f) (*faces)[f] = textures::toFloat((*scene.background_cube_map)[f]);
   }
-  const PixelShader shader{scene, impl, g, lights, textures, eye_to_object};
+  const PixelShader shader{scene, impl, g, lights, textures, eye_to_object, usesColorMaterial(scene)};
   Image image(scene.width, scene.height, scene.background);
   forEachRowInParallel(scene.height, [&](int y) {
     for (int x = 0; x < scene.width; ++x) {

@@ -9,6 +9,15 @@
 #include "shadelab/meshes.h"
 #include "shadelab/scene_names.h"
 
+namespace shadelab {
+
+bool usesColorMaterial(const Scene& scene) {
+  return scene.lighting && std::any_of(scene.objects.begin(), scene.objects.end(),
+                                       [](const Object& o) { return o.color_material.has_value(); });
+}
+
+}  // namespace shadelab
+
 namespace shadelab::detail {
 
 namespace fs = std::filesystem;
@@ -16,12 +25,13 @@ namespace fs = std::filesystem;
 Object SceneReader::parseObject(const JsonNode& node) const {
   expectObject(node, "{\"mesh\": {\"kind\": \"cube\"}, \"color\": [1, 0, 0]}");
   checkKeys(node, {"mesh", "transform", "material", "color", "colors", "colors_ub", "draw", "normals", "texture",
-                   "texcoords"});
+                   "texcoords", "color_material"});
   Object object;
   if (auto n = member(node, "texture")) object.texture = parseTexture(*n);
   if (auto n = member(node, "normals")) object.normals = choice(*n, scene_names::kNormals);
   if (auto n = member(node, "draw")) object.draw = choice(*n, scene_names::kDraws);
   if (auto n = member(node, "color")) object.color = color(*n);
+  if (auto n = member(node, "color_material")) object.color_material = choice(*n, scene_names::kColorMaterialModes);
   if (auto n = member(node, "mesh")) {
     const std::string kind = parseMesh(*n, object);
     if (object.draw == GlDraw::Parallelogram && kind != "parallelogram") {

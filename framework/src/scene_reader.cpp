@@ -146,7 +146,24 @@ Scene SceneReader::load() const {
   }
   if (auto n = member(root, "light_model")) scene.light_model = parseLightModel(*n);
   if (auto n = member(root, "grading")) scene.grading = section(*n);
+  checkColorMaterial(root, scene);
   return scene;
+}
+
+// Colour material changes how a lit object's vertex colors reach its material
+// (docs/scenes.md, "Every key"): it needs lighting, and the framework draws
+// such objects itself, untextured.
+void SceneReader::checkColorMaterial(const JsonNode& root, const Scene& scene) const {
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const Object& o = scene.objects[i];
+    if (!o.color_material) continue;
+    const JsonNode key = *member(element(*member(root, "objects"), i), "color_material");
+    if (!scene.lighting)
+      failAtKey(key, key.path + " makes material colors follow glColor, which only matters under lighting; "
+                                "give the scene \"lights\" or remove it");
+    if (o.texture)
+      failAtKey(key, key.path + " cannot be combined with a texture; draw the textured object without it");
+  }
 }
 
 // What each pipeline can texture (docs/scenes.md, "Pipelines").

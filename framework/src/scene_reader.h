@@ -66,6 +66,7 @@ class SceneReader : public JsonReader {
   Texture8 parseTextureImage(const JsonNode& node, TextureImageSpec& spec, std::string& description,
                              textures::RowOrder order = textures::RowOrder::Texture2D) const;
   void checkPipelineNeeds(const JsonNode& root, const Scene& scene) const;
+  void checkColorMaterial(const JsonNode& root, const Scene& scene) const;
 
   mutable std::size_t vertices_ = 0, texels_ = 0;
 };

@@ -154,6 +154,24 @@ Mat3 normalMatrix(const Mat4& modelview) {
   return glm::transpose(glm::inverse(Mat3(modelview)));
 }
 
+Material colorMaterial(const Material& material, const Color4& color, ColorMaterialMode mode) {
+  // glColor used under lighting although colour material is off:
+  if (mistake("ColorMaterialNoneTracksDiffuse") && mode == ColorMaterialMode::None) mode = ColorMaterialMode::Diffuse;
+  Material m = material;
+  switch (mode) {
+    case ColorMaterialMode::None: break;
+    case ColorMaterialMode::Ambient: m.ambient = color; break;
+    case ColorMaterialMode::Diffuse: m.diffuse = color; break;
+    case ColorMaterialMode::Specular: m.specular = color; break;
+    case ColorMaterialMode::Emission: m.emission = color; break;
+    case ColorMaterialMode::AmbientAndDiffuse:
+      if (!mistake("AmbientAndDiffuseSetsDiffuseOnly")) m.ambient = color;
+      m.diffuse = color;
+      break;
+  }
+  return m;
+}
+
 void enableLighting(int light_count) {
   if (!mistake("LightingNotEnabled")) glEnable(GL_LIGHTING);  // without it GL draws the current colour
   for (int i = 0; i < light_count; ++i) glEnable(GL_LIGHT0 + i);
@@ -201,6 +219,29 @@ void drawLitMesh(const Mesh& mesh) {
     if (late) glNormal3f(n.x, n.y, n.z);
   }
   glEnd();
+}
+
+namespace {
+GLenum colorMaterialParameter(ColorMaterialMode mode) {
+  switch (mode) {
+    case ColorMaterialMode::Ambient: return GL_AMBIENT;
+    case ColorMaterialMode::Diffuse: return GL_DIFFUSE;
+    case ColorMaterialMode::Specular: return GL_SPECULAR;
+    case ColorMaterialMode::Emission: return GL_EMISSION;
+    default: return GL_AMBIENT_AND_DIFFUSE;
+  }
+}
+}  // namespace
+
+void setColorMaterial(ColorMaterialMode mode) {
+  if (mode == ColorMaterialMode::None) {
+    // Left on, the next object's glColor goes on replacing its material:
+    if (!mistake("ColorMaterialNeverDisabled")) glDisable(GL_COLOR_MATERIAL);
+    return;
+  }
+  // Without it GL tracks its default, ambient and diffuse, whatever the mode:
+  if (!mistake("ColorMaterialModeNotSet")) glColorMaterial(GL_FRONT_AND_BACK, colorMaterialParameter(mode));
+  glEnable(GL_COLOR_MATERIAL);
 }
 
 }  // namespace shadelab::ex02

@@ -145,6 +145,13 @@ Mat3 normalMatrix(const Mat4& modelview) {
   throw NotImplemented("EX2.10 normalMatrix");
 }
 
+Material colorMaterial(const Material& material, const Color4& color, ColorMaterialMode mode) {
+  (void)material;
+  (void)color;
+  (void)mode;
+  throw NotImplemented("EX2.16 colorMaterial");
+}
+
 void enableLighting(int light_count) {
   // TODO(EX2.11): glEnable(GL_LIGHTING), each GL_LIGHTi, GL_NORMALIZE.
   (void)light_count;
@@ -174,6 +181,11 @@ void drawLitMesh(const Mesh& mesh) {
   // TODO(EX2.15): glBegin; per index glNormal3f, glVertex3f; glEnd.
   (void)mesh;
   throw NotImplemented("EX2.15 drawLitMesh");
+}
+
+void setColorMaterial(ColorMaterialMode mode) {
+  (void)mode;
+  throw NotImplemented("EX2.17 setColorMaterial");
 }
 
 }  // namespace shadelab::ex02

@@ -189,4 +189,28 @@ void drawLitMesh(const Mesh& mesh) {
   glEnd();
 }
 
+// Colour material: a copy, the same in any precision; the GL mode from a table.
+Material colorMaterial(const Material& m, const Color4& c, ColorMaterialMode mode) {
+  Material out = m;
+  if (mode == ColorMaterialMode::Ambient || mode == ColorMaterialMode::AmbientAndDiffuse) out.ambient = c;
+  if (mode == ColorMaterialMode::Diffuse || mode == ColorMaterialMode::AmbientAndDiffuse) out.diffuse = c;
+  if (mode == ColorMaterialMode::Specular) out.specular = c;
+  if (mode == ColorMaterialMode::Emission) out.emission = c;
+  return out;
+}
+
+void setColorMaterial(ColorMaterialMode mode) {
+  constexpr std::pair<ColorMaterialMode, GLenum> kModes[] = {{ColorMaterialMode::Ambient, GL_AMBIENT},
+                                                             {ColorMaterialMode::Diffuse, GL_DIFFUSE},
+                                                             {ColorMaterialMode::Specular, GL_SPECULAR},
+                                                             {ColorMaterialMode::Emission, GL_EMISSION},
+                                                             {ColorMaterialMode::AmbientAndDiffuse, GL_AMBIENT_AND_DIFFUSE}};
+  glDisable(GL_COLOR_MATERIAL);
+  for (const auto& [m, parameter] : kModes)
+    if (m == mode) {
+      glColorMaterial(GL_FRONT_AND_BACK, parameter);
+      glEnable(GL_COLOR_MATERIAL);
+    }
+}
+
 }  // namespace shadelab::ex02

@@ -186,4 +186,27 @@ void drawLitMesh(const Mesh& mesh) {
   glEnd();
 }
 
+// Colour material, field by field with the conditional operator.
+Material colorMaterial(const Material& m, const Color4& c, ColorMaterialMode mode) {
+  using M = ColorMaterialMode;
+  Material out;
+  out.ambient = (mode == M::Ambient || mode == M::AmbientAndDiffuse) ? c : m.ambient;
+  out.diffuse = (mode == M::Diffuse || mode == M::AmbientAndDiffuse) ? c : m.diffuse;
+  out.specular = mode == M::Specular ? c : m.specular;
+  out.emission = mode == M::Emission ? c : m.emission;
+  out.shininess = m.shininess;
+  return out;
+}
+
+void setColorMaterial(ColorMaterialMode mode) {
+  using M = ColorMaterialMode;
+  if (mode == M::None) return glDisable(GL_COLOR_MATERIAL);
+  glColorMaterial(GL_FRONT_AND_BACK, mode == M::Ambient    ? GL_AMBIENT
+                                     : mode == M::Diffuse  ? GL_DIFFUSE
+                                     : mode == M::Specular ? GL_SPECULAR
+                                     : mode == M::Emission ? GL_EMISSION
+                                                           : GL_AMBIENT_AND_DIFFUSE);
+  glEnable(GL_COLOR_MATERIAL);
+}
+
 }  // namespace shadelab::ex02

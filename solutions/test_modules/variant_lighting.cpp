@@ -1,7 +1,7 @@
 // A correct exercise 02 written differently from the solutions (a legitimate
 // variant, tests/e2e/variants_test.cpp): normalising by a reciprocal multiply,
 // glm::reflect, glm::inverseTranspose, glm::radians, attenuation in Horner
-// form. It must score full marks on every scene.
+// form, colour material from tables. It must score full marks on every scene.
 #include "shadelab/api/ex02_lighting.h"
 
 #include <glm/gtc/matrix_inverse.hpp>
@@ -165,6 +165,30 @@ void drawLitMesh(const Mesh& mesh) {
     glVertex3f(p.x, p.y, p.z);
   }
   glEnd();
+}
+
+
+// Colour material as a table of which fields a mode tracks, and a loop.
+Material colorMaterial(const Material& material, const Color4& color, ColorMaterialMode mode) {
+  Material result = material;
+  Color4* fields[] = {&result.ambient, &result.diffuse, &result.specular, &result.emission};
+  const bool ambient = mode == ColorMaterialMode::Ambient || mode == ColorMaterialMode::AmbientAndDiffuse;
+  const bool diffuse = mode == ColorMaterialMode::Diffuse || mode == ColorMaterialMode::AmbientAndDiffuse;
+  const bool tracked[] = {ambient, diffuse, mode == ColorMaterialMode::Specular, mode == ColorMaterialMode::Emission};
+  for (int i = 0; i < 4; ++i)
+    if (tracked[i]) *fields[i] = color;
+  return result;
+}
+
+void setColorMaterial(ColorMaterialMode mode) {
+  static const GLenum kParameter[] = {0, GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION, GL_AMBIENT_AND_DIFFUSE};
+  const GLenum parameter = kParameter[static_cast<int>(mode)];
+  if (parameter == 0) {
+    glDisable(GL_COLOR_MATERIAL);
+  } else {
+    glColorMaterial(GL_FRONT_AND_BACK, parameter);
+    glEnable(GL_COLOR_MATERIAL);
+  }
 }
 
 }  // namespace shadelab::ex02

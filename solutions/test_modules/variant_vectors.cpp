@@ -186,4 +186,34 @@ void drawLitMesh(const Mesh& mesh) {
   glEnd();
 }
 
+// Colour material through pointers to the tracked fields.
+Material colorMaterial(const Material& m, const Color4& c, ColorMaterialMode mode) {
+  Material out = m;
+  Color4* first = nullptr;
+  Color4* second = nullptr;
+  switch (mode) {
+    case ColorMaterialMode::None: break;
+    case ColorMaterialMode::Ambient: first = &out.ambient; break;
+    case ColorMaterialMode::Diffuse: first = &out.diffuse; break;
+    case ColorMaterialMode::Specular: first = &out.specular; break;
+    case ColorMaterialMode::Emission: first = &out.emission; break;
+    case ColorMaterialMode::AmbientAndDiffuse: first = &out.diffuse, second = &out.ambient; break;
+  }
+  for (Color4* field : {first, second})
+    if (field) *field = c;
+  return out;
+}
+
+void setColorMaterial(ColorMaterialMode mode) {
+  switch (mode) {
+    case ColorMaterialMode::None: glDisable(GL_COLOR_MATERIAL); return;
+    case ColorMaterialMode::Ambient: glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT); break;
+    case ColorMaterialMode::Diffuse: glColorMaterial(GL_FRONT_AND_BACK, GL_DIFFUSE); break;
+    case ColorMaterialMode::Specular: glColorMaterial(GL_FRONT_AND_BACK, GL_SPECULAR); break;
+    case ColorMaterialMode::Emission: glColorMaterial(GL_FRONT_AND_BACK, GL_EMISSION); break;
+    case ColorMaterialMode::AmbientAndDiffuse: glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE); break;
+  }
+  glEnable(GL_COLOR_MATERIAL);
+}
+
 }  // namespace shadelab::ex02

@@ -126,13 +126,17 @@ TEST(Batch, ClassOfGoodStubBuggyBrokenAndCheatingSubmissions) {
   writeText(subs / "mallory/exercises/01_color/color.cpp",
             readText(subs / "mallory/exercises/01_color/color.cpp") + "\n#endif\n");
 
+  // A lighting.cpp from before EX2.17 existed: it compiles and links, and lacks one function.
+  solutionsCopy(subs / "dave", {{"02_lighting/lighting.cpp", "#define setColorMaterial setColorMaterialUnknownToAnOlderKit\n"}});
+
   const auto repo_before = filesUnder(kRoot);
-  // Exercise 01's scenes, and one scene each mistake breaks (NoNlGate, FlippedV).
+  // Exercise 01's scenes, one scene each mistake breaks (NoNlGate, FlippedV), and one that calls EX2.17.
   const CommandResult r = runShadelab("batch " + subs.string() + " --out " + out.string() + kScenes +
-                                      " --scenes 02_lighting/rim_light_gate_phong 03_texture/magnify_nearest_phong");
+                                      " --scenes 02_lighting/rim_light_gate_phong 03_texture/magnify_nearest_phong"
+                                      " 02_lighting/color_material_gl");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto book = gradebook(out);
-  ASSERT_EQ(book.size(), 7u) << r.output;
+  ASSERT_EQ(book.size(), 8u) << r.output;
   const auto [alice_status, alice] = result(book, "alice");
   EXPECT_EQ(alice_status, "graded");
   const double full = std::stod(book.at("alice").at(book.at("alice").size() - 2));
@@ -156,6 +160,13 @@ TEST(Batch, ClassOfGoodStubBuggyBrokenAndCheatingSubmissions) {
   EXPECT_NE(readText(out / "students/carol/compile.log").find("error"), std::string::npos)
       << "the compiler's own words are kept for the student";
   EXPECT_TRUE(fs::exists(out / "students/carol/compile.html"));
+  // The missing function costs the scene that calls it, not the module: every other scene grades.
+  EXPECT_EQ(book.at("dave").at(1), "graded");
+  for (const auto& scene : readJson(out / "students/dave/report/results.json")["scenes"]) {
+    const bool calls_it = scene["id"] == "02_lighting/color_material_gl";
+    EXPECT_EQ(scene["status"], calls_it ? "not implemented" : "pass") << scene.dump();
+    if (calls_it) EXPECT_NE(scene["message"].get<std::string>().find("EX2.17 setColorMaterial"), std::string::npos);
+  }
   EXPECT_EQ(result(book, "mallory").first, "compile error in 01_color/color.cpp")
       << "solutions/ is invisible to the compiler\n" << readText(out / "students/mallory/compile.log");
   EXPECT_LT(result(book, "buggy_WrongProvokingVertex").second, full) << "a flat-shading scene catches it";

@@ -467,6 +467,40 @@ TEST(Mistakes, NearestPowerOfTwoAlwaysDownFailsOnlyRescaledTextures) {
   });
 }
 
+// Colour material: each object's mode in a scene that uses it (None where an object gives none).
+bool anyTracking(const shadelab::Scene& s, const std::function<bool(shadelab::ColorMaterialMode)>& f) {
+  return s.lighting && any(s, [](const auto& o) { return o.color_material.has_value(); }) &&
+         any(s, [&](const auto& o) { return f(o.color_material.value_or(shadelab::ColorMaterialMode::None)); });
+}
+TEST(Mistakes, AmbientAndDiffuseSetsDiffuseOnlyFailsOnlyCppAmbientAndDiffuseTracking) {
+  expectFailsExactlyWhere("AmbientAndDiffuseSetsDiffuseOnly", [](const shadelab::Scene& s) {
+    return shadesInCpp(s) && anyTracking(s, [](auto m) { return m == shadelab::ColorMaterialMode::AmbientAndDiffuse; });
+  });
+}
+TEST(Mistakes, ColorMaterialNoneTracksDiffuseFailsOnlyCppObjectsWithoutTracking) {
+  expectFailsExactlyWhere("ColorMaterialNoneTracksDiffuse", [](const shadelab::Scene& s) {
+    return shadesInCpp(s) && anyTracking(s, [](auto m) { return m == shadelab::ColorMaterialMode::None; });
+  });
+}
+TEST(Mistakes, ColorMaterialNeverDisabledFailsOnlyGlObjectsAfterATrackingOne) {
+  expectFailsExactlyWhere("ColorMaterialNeverDisabled", [](const shadelab::Scene& s) {
+    bool tracked_before = false, then_none = false;
+    for (const auto& o : s.objects) {
+      const auto mode = o.color_material.value_or(shadelab::ColorMaterialMode::None);
+      then_none = then_none || (tracked_before && mode == shadelab::ColorMaterialMode::None);
+      tracked_before = tracked_before || mode != shadelab::ColorMaterialMode::None;
+    }
+    return litByGl(s) && then_none;
+  });
+}
+TEST(Mistakes, ColorMaterialModeNotSetFailsOnlyGlTrackingOfAnotherMode) {
+  expectFailsExactlyWhere("ColorMaterialModeNotSet", [](const shadelab::Scene& s) {
+    return litByGl(s) && anyTracking(s, [](auto m) {
+             return m != shadelab::ColorMaterialMode::None && m != shadelab::ColorMaterialMode::AmbientAndDiffuse;
+           });
+  });
+}
+
 // The names the solution files test with mistake("Name"), each once.
 std::set<std::string> mistakesInSolutions() {
   std::set<std::string> names;
@@ -503,7 +537,7 @@ TEST(Mistakes, CatalogueSolutionsModulesAndTestsAgree) {
   }
   EXPECT_EQ(in_solutions, std::set<std::string>(in_json.begin(), in_json.end()))
       << "the solutions' mistake(\"Name\") tests and mistakes.json name different mistakes";
-  EXPECT_GE(in_json.size(), 64u);
+  EXPECT_GE(in_json.size(), 68u);
 
   const std::set<std::string> names(in_json.begin(), in_json.end());
   for (const auto& file : fs::directory_iterator(fs::path(SHADELAB_BUILD_DIR) / "modules")) {

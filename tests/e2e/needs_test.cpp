@@ -26,13 +26,17 @@ TEST(Needs, OnlyShadeWrittenGradesEverySceneThatTestsShade) {
   const nlohmann::json results = readJson(dir / "shade_only.json");
   for (const auto& scene : results["scenes"]) {
     const std::string id = scene["id"], message = scene["message"];
-    if (has(scene["tests"], "EX2.7 shade")) {
+    // Tasks a scene may test beside shade(), which shade_only leaves as stubs.
+    std::string stub_tested;
+    for (const char* task : {"EX2.10 normalMatrix", "EX2.16 colorMaterial"})
+      if (has(scene["tests"], task)) stub_tested = task;
+    if (!stub_tested.empty()) {
+      ++needing_more;
+      EXPECT_NE(message.find(stub_tested + " is not implemented"), std::string::npos)
+          << id << " tests " << stub_tested << ", so the stub's must stop it: " << message;
+    } else if (has(scene["tests"], "EX2.7 shade")) {
       ++about_shade;
       EXPECT_EQ(scene["status"], "pass") << id << " tests shade(): " << message;
-    } else if (has(scene["tests"], "EX2.10 normalMatrix")) {
-      ++needing_more;
-      EXPECT_NE(message.find("EX2.10 normalMatrix is not implemented"), std::string::npos)
-          << id << " tests the normal matrix, so the stub's must stop it: " << message;
     }
     // A stub the scene needs but does not test: the message says what it tests.
     for (const auto& also : scene["also_calls"])
@@ -41,6 +45,6 @@ TEST(Needs, OnlyShadeWrittenGradesEverySceneThatTestsShade) {
   }
   // 0 of them graded while every lit scene asked the student for the normal matrix.
   EXPECT_GE(about_shade, 40) << "fewer scenes test shade() than the repository has";
-  EXPECT_GE(needing_more, 2) << "no scene tests the normal matrix (an unevenly scaled object)";
+  EXPECT_GE(needing_more, 2) << "no scene tests the normal matrix (an unevenly scaled object) or colour material";
   fs::remove_all(dir);
 }

@@ -473,6 +473,22 @@ TEST_F(SceneLoader, FrameworkDrawIsOneColorAndGouraudNeedsLightsOrFog) {
   EXPECT_TRUE(load(R"({"pipeline": "gouraud", "fog": {}})").fog.has_value());
 }
 
+TEST_F(SceneLoader, ColorMaterialNeedsLightingNoTextureAndAKnownMode) {
+  const Scene s = load(R"({"objects": [{"mesh": {"kind": "cube"}, "color_material": "diffuse"},
+                                        {"mesh": {"kind": "cube"}}], "lights": [{}]})");
+  EXPECT_EQ(s.objects[0].color_material, ColorMaterialMode::Diffuse);
+  EXPECT_FALSE(s.objects[1].color_material.has_value()) << "absent: None in a scene that uses colour material";
+  EXPECT_TRUE(usesColorMaterial(s));
+  EXPECT_FALSE(usesColorMaterial(load(R"({"objects": [{"mesh": {"kind": "cube"}}], "lights": [{}]})")));
+  expectError("{\"objects\": [{\"mesh\": {\"kind\": \"cube\"},\n  \"color_material\": \"diffuse\"}]}", 2, 3,
+              {"only matters under lighting", "\"lights\""});
+  expectError("{\"lights\": [{}], \"objects\": [{\"mesh\": {\"kind\": \"quad\"},\n"
+              "  \"texture\": {\"image\": {\"generator\": \"checkerboard\"}}, \"color_material\": \"ambient\"}]}",
+              2, 56, {"cannot be combined with a texture"});
+  expectError("{\"lights\": [{}], \"objects\": [{\"mesh\": {\"kind\": \"cube\"},\n  \"color_material\": \"ambient_diffuse\"}]}",
+              2, 21, {"ambient_and_diffuse"});
+}
+
 TEST_F(SceneLoader, RejectsBadJsonSyntax) {
   expectError("{\n  \"title\": \"x\",\n  \"size\": [256, 256],\n}\n", 4, 1, {"invalid JSON", "comma"});
   expectError("{\n  \"title\": \"x\"\n  \"size\": [256, 256]\n}\n", 3, 3, {"invalid JSON"});

@@ -124,6 +124,9 @@ struct Object {
   bool sphere_mapping = false;  // phong pipeline: (s,t) per pixel from the student's sphereMapping (EX3.9)
   // "texcoords": {"scale", "offset"}, already applied to mesh.texcoords.
   Vec2 texcoord_scale{1, 1}, texcoord_offset{0, 0};
+  // "color_material": which material colors follow the vertex colors (lit
+  // scenes). In a scene where any object has one, the others count as None.
+  std::optional<ColorMaterialMode> color_material;
 };
 
 // A light's "kind" in a scene file: GL has none, only a position's w and a cutoff.
@@ -131,6 +134,12 @@ enum class LightKind { Directional, Point, Spot };
 
 // GL's defaults for GL_LIGHT0 + index: LIGHT0 alone has white diffuse and specular.
 Light defaultLight(std::size_t index);
+
+struct Scene;
+// Whether a lit scene uses colour material ("color_material" on any object):
+// then every object's vertex colors go through the student's colorMaterial
+// (EX2.16) or setColorMaterial (EX2.17), None where an object gives no mode.
+bool usesColorMaterial(const Scene& scene);
 
 struct Scene {
   std::filesystem::path file;   // the JSON file it was loaded from

@@ -27,6 +27,10 @@ inline constexpr EnumName<GlDraw> kDraws[] = {{"parallelogram", GlDraw::Parallel
                                               {"framework", GlDraw::Framework}};
 inline constexpr EnumName<ex04::FogMode> kFogModes[] = {
     {"linear", ex04::FogMode::Linear}, {"exp", ex04::FogMode::Exp}, {"exp2", ex04::FogMode::Exp2}};
+inline constexpr EnumName<ColorMaterialMode> kColorMaterialModes[] = {
+    {"none", ColorMaterialMode::None},         {"ambient", ColorMaterialMode::Ambient},
+    {"diffuse", ColorMaterialMode::Diffuse},   {"specular", ColorMaterialMode::Specular},
+    {"emission", ColorMaterialMode::Emission}, {"ambient_and_diffuse", ColorMaterialMode::AmbientAndDiffuse}};
 inline constexpr EnumName<NormalSource> kNormals[] = {
     {"mesh", NormalSource::Mesh}, {"face", NormalSource::Face}, {"smooth", NormalSource::Smooth}};
 inline constexpr EnumName<MeshSpec::Kind> kMeshKinds[] = {

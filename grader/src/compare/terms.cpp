@@ -12,7 +12,10 @@ const char* toString(Term term) {
   return "?";
 }
 
-bool hasTermBreakdown(const Scene& scene) { return scene.lighting; }
+// With colour material the vertex color feeds the terms through the student's
+// colorMaterial or glColorMaterial, so zeroing coefficients no longer leaves one
+// term: such scenes have no breakdown (docs/grading.md).
+bool hasTermBreakdown(const Scene& scene) { return scene.lighting && !usesColorMaterial(scene); }
 
 Scene isolateTerm(const Scene& scene, Term term) {
   Scene only = scene;

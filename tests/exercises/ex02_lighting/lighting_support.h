@@ -1,4 +1,4 @@
-// Shared by the unit tests of exercise 02's math track (EX2.1-EX2.10), one
+// Shared by the unit tests of exercise 02's math track (EX2.1-EX2.10, EX2.16), one
 // file per function in this folder, built into one program, ex02_unit_tests.
 // They run against the module named by SHADELAB_IMPL (a path), by default
 // SHADELAB_UNIT_IMPL (the solutions, or the exercises in a student kit). Every

@@ -86,11 +86,20 @@ std::vector<Vec3> smoothNormals(const Mesh& mesh);
 //        modelview, which keeps normals perpendicular under non-uniform scaling.
 Mat3 normalMatrix(const Mat4& modelview);
 
+// EX2.16 Colour material: the material a vertex of color c (its glColor) is lit
+//        with. Each parameter `mode` names is replaced by c, all four components
+//        (AmbientAndDiffuse: both ambient and diffuse); the other parameters and
+//        the shininess are kept. None: GL_COLOR_MATERIAL is off, and under
+//        lighting glColor is ignored: the material comes back unchanged.
+Material colorMaterial(const Material& material, const Color4& color, ColorMaterialMode mode);
+
 // ---- GL track: you write the OpenGL calls -------------------------------------
 // The framework calls, in this order: enableLighting, setLightModel, setLight for
 // each light (with the camera's view matrix on the modelview stack, so GL moves
 // the light into eye space), then per object setMaterial and drawLitMesh (with
-// that object's modelview loaded).
+// that object's modelview loaded). In a scene with "color_material", per object
+// setColorMaterial comes first, then setMaterial, and the framework draws the
+// mesh itself with a glColor per vertex (drawLitMesh is not called).
 
 // EX2.11 glEnable GL_LIGHTING, GL_LIGHT0 .. GL_LIGHT(light_count-1), and
 //        GL_NORMALIZE (so scaled normals are renormalized).
@@ -112,6 +121,15 @@ void setMaterial(const Material& material);
 //        glNormal3f(mesh.normals[i]) then glVertex3f(mesh.positions[i]).
 void drawLitMesh(const Mesh& mesh);
 
+// EX2.17 Colour material for GL_FRONT_AND_BACK. None: glDisable(GL_COLOR_MATERIAL),
+//        so the next object is lit with its own material. Otherwise
+//        glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR,
+//        GL_EMISSION or GL_AMBIENT_AND_DIFFUSE) first, then
+//        glEnable(GL_COLOR_MATERIAL): enabling copies the current color into the
+//        parameters of the mode then in force, and GL's default mode is
+//        GL_AMBIENT_AND_DIFFUSE.
+void setColorMaterial(ColorMaterialMode mode);
+
 }  // namespace shadelab::ex02
 
 // ---- The list of this exercise's functions (framework use) ------------------
@@ -132,4 +150,6 @@ void drawLitMesh(const Mesh& mesh);
   X(EX2_12, setLightModel, Gl)         \
   X(EX2_13, setLight, Gl)              \
   X(EX2_14, setMaterial, Gl)           \
-  X(EX2_15, drawLitMesh, Gl)
+  X(EX2_15, drawLitMesh, Gl)          \
+  X(EX2_16, colorMaterial, Math)       \
+  X(EX2_17, setColorMaterial, Gl)

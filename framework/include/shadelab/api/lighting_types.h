@@ -28,6 +28,10 @@ struct Light {
   float constant_attenuation = 1, linear_attenuation = 0, quadratic_attenuation = 0;  // >= 0
 };
 
+// Which material colors follow the current glColor (glColorMaterial's mode).
+// None: GL_COLOR_MATERIAL is off, so under lighting glColor is ignored.
+enum class ColorMaterialMode { None, Ambient, Diffuse, Specular, Emission, AmbientAndDiffuse };
+
 struct LightModel {
   Color4 ambient{0.2f, 0.2f, 0.2f, 1};
   bool local_viewer = false;

@@ -17,7 +17,7 @@ enum class Term { Emission, Ambient, Diffuse, Specular };
 constexpr std::array<Term, 4> kTerms = {Term::Emission, Term::Ambient, Term::Diffuse, Term::Specular};
 const char* toString(Term term);
 
-// Lit scenes have a breakdown; unlit ones do not.
+// Lit scenes have a breakdown, unless they use colour material; unlit ones do not.
 bool hasTermBreakdown(const Scene& scene);
 
 // The scene with every material's other coefficients set to black (alpha kept:
