@@ -87,6 +87,7 @@ shadelab_add_unit_test(ex03_unit_tests
   exercises/ex03_texture/sphere_mapping_test.cpp
   exercises/ex03_texture/texture_environment_test.cpp
   exercises/ex03_texture/cube_map_face_test.cpp
+  exercises/ex03_texture/unpack_test.cpp
   exercises/ex03_texture/gl_track_test.cpp)
 shadelab_add_unit_test(ex04_unit_tests
   exercises/ex04_fog/fog_coordinate_test.cpp

@@ -100,6 +100,20 @@ CubeFace cubeMapFace(const Vec3& direction, Vec2& st) {
   throw NotImplemented("EX3.11 cubeMapFace");
 }
 
+int unpackRowStride(int width, int components, int alignment) {
+  // TODO(EX3.16): width * components bytes, rounded up to a multiple of alignment.
+  (void)width;
+  (void)components;
+  (void)alignment;
+  throw NotImplemented("EX3.16 unpackRowStride");
+}
+
+Texture8 unpackPixels(const PixelRows& pixels) {
+  // TODO(EX3.17): each row starts unpackRowStride(...) bytes after the one before; RGB gets alpha 255.
+  (void)pixels;
+  throw NotImplemented("EX3.17 unpackPixels");
+}
+
 unsigned createTexture(const std::vector<Texture8>& levels, const SamplerState& sampler) {
   // TODO(EX3.12): glGenTextures, glBindTexture, glTexImage2D per level, glTexParameteri.
   (void)levels;
@@ -123,6 +137,12 @@ unsigned createCubeMap(const std::array<Texture8, 6>& faces) {
   // TODO(EX3.15): GL_TEXTURE_CUBE_MAP, six glTexImage2D, linear, clamp to edge.
   (void)faces;
   throw NotImplemented("EX3.15 createCubeMap");
+}
+
+void uploadPixels(const PixelRows& pixels) {
+  // TODO(EX3.18): glPixelStorei(GL_UNPACK_ALIGNMENT, ...), then glTexImage2D with GL_RGB or GL_RGBA.
+  (void)pixels;
+  throw NotImplemented("EX3.18 uploadPixels");
 }
 
 }  // namespace shadelab::ex03

@@ -25,6 +25,16 @@ void submitMesh(const GlApi& gl, const Mesh& mesh, const std::vector<Color4>* co
   gl.glEnd();
 }
 
+void submitTexturedMesh(const GlApi& gl, const Mesh& mesh) {
+  gl.glBegin(beginMode(mesh.primitive));
+  for (std::uint32_t i : mesh.indices) {
+    gl.glTexCoord2fv(&mesh.texcoords[i][0]);
+    if (!mesh.normals.empty()) gl.glNormal3fv(&mesh.normals[i][0]);
+    gl.glVertex3fv(&mesh.positions[i][0]);
+  }
+  gl.glEnd();
+}
+
 void submitLitMesh(const GlApi& gl, const Mesh& mesh) {
   gl.glBegin(beginMode(mesh.primitive));
   for (std::uint32_t i : mesh.indices) {

@@ -20,4 +20,8 @@ void submitMesh(const GlApi& gl, const Mesh& mesh, const std::vector<Color4>* co
 // object of a colour-material scene, in the gl pipeline.
 void submitLitMesh(const GlApi& gl, const Mesh& mesh);
 
+// The same with a glTexCoord before each glVertex (and its glNormal, where the
+// mesh has normals): a texture the framework draws itself.
+void submitTexturedMesh(const GlApi& gl, const Mesh& mesh);
+
 }  // namespace shadelab::detail

@@ -22,9 +22,49 @@ void drawObject(const GlApi& gl, const Ex01Table& ex, const Object& object) {
     case GlDraw::Framework: submitMesh(gl, object.mesh); break;  // in the glColor just set
   }
 }
+GLint glFilter(Filter f, MipFilter mip) {
+  if (mip == MipFilter::None) return f == Filter::Linear ? GL_LINEAR : GL_NEAREST;
+  if (mip == MipFilter::Nearest) return f == Filter::Linear ? GL_LINEAR_MIPMAP_NEAREST : GL_NEAREST_MIPMAP_NEAREST;
+  return f == Filter::Linear ? GL_LINEAR_MIPMAP_LINEAR : GL_NEAREST_MIPMAP_LINEAR;
+}
+GLint glWrap(WrapMode w) {
+  switch (w) {
+    case WrapMode::Repeat: return GL_REPEAT;
+    case WrapMode::ClampToEdge: return GL_CLAMP_TO_EDGE;
+    case WrapMode::MirroredRepeat: return GL_MIRRORED_REPEAT;
+    case WrapMode::ClampToBorder: return GL_CLAMP_TO_BORDER;
+  }
+  return GL_REPEAT;
+}
+
+// A texture with "upload": the framework creates it and sets its sampler
+// state, the student's uploadPixels (EX3.18) hands GL the client rows, and the
+// framework draws, so the scene grades EX3.18 alone.
+void drawUploaded(const GlApi& gl, const Object& object, const Ex03Table& ex) {
+  const TextureSpec& spec = *object.texture;
+  GLuint name = 0;
+  gl.glGenTextures(1, &name);
+  gl.glBindTexture(GL_TEXTURE_2D, name);
+  gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);  // one level: mipmap filters read level 0
+  gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, glFilter(spec.sampler.mag, MipFilter::None));
+  gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, glFilter(spec.sampler.min, spec.sampler.mip));
+  gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, glWrap(spec.sampler.wrap_s));
+  gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, glWrap(spec.sampler.wrap_t));
+  gl.glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, &spec.sampler.border[0]);
+  gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 4);  // GL's default, whatever an earlier upload set
+  ex.uploadPixels(packRows(spec.image, *spec.upload));
+  gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  gl.glEnable(GL_TEXTURE_2D);
+  gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE,
+               spec.env == EnvMode::Modulate ? GL_MODULATE : spec.env == EnvMode::Replace ? GL_REPLACE : GL_DECAL);
+  submitTexturedMesh(gl, object.mesh);
+  gl.glDisable(GL_TEXTURE_2D);
+}
+
 // A textured object: the student's GL track creates the texture (levels built
 // by the student's math track), sets the environment and draws with glTexCoord.
 void drawTextured(const GlApi& gl, const Object& object, const Ex03Table& ex) {
+  if (object.texture->upload) return drawUploaded(gl, object, ex);
   const PreparedTexture texture = prepareTexture(*object.texture, ex);
   ex.createTexture(texture.levels8, texture.sampler);
   ex.setTextureEnvironment(texture.env);
@@ -45,8 +85,8 @@ void drawLit(const GlApi& gl, const Scene& scene, const Implementation& impl, co
   for (const Object& object : scene.objects) {
     gl.glMatrixMode(GL_MODELVIEW);
     gl.glLoadMatrixf(glm::value_ptr(view * object.transform.matrix()));
-    // Before setMaterial: while GL_COLOR_MATERIAL is on, glMaterial leaves the
-    // tracked colors alone, so the previous object's mode must be off first.
+    // Each object's mode, None included: left on from the object before, colour
+    // material would light this one with its glColor instead of its material.
     if (color_material) ex.setColorMaterial(object.color_material.value_or(ColorMaterialMode::None));
     ex.setMaterial(object.material);
     if (object.texture)

@@ -65,6 +65,7 @@ class SceneReader : public JsonReader {
   void parseTexcoords(const JsonNode& node, Object& object) const;
   Texture8 parseTextureImage(const JsonNode& node, TextureImageSpec& spec, std::string& description,
                              textures::RowOrder order = textures::RowOrder::Texture2D) const;
+  PixelUpload parsePixelUpload(const JsonNode& node, const JsonNode& texture) const;
   void checkPipelineNeeds(const JsonNode& root, const Scene& scene) const;
   void checkColorMaterial(const JsonNode& root, const Scene& scene) const;
 

@@ -13,7 +13,7 @@ namespace fs = std::filesystem;
 // The texture and GL's sampler state; every key optional except "image".
 TextureSpec SceneReader::parseTexture(const JsonNode& node) const {
   expectObject(node, "{\"image\": {\"generator\": \"checkerboard\"}, \"mag\": \"nearest\"}");
-  checkKeys(node, {"image", "rescale_to_power_of_two", "mipmaps", "mag", "min", "wrap", "border", "env"});
+  checkKeys(node, {"image", "rescale_to_power_of_two", "mipmaps", "mag", "min", "wrap", "border", "env", "upload"});
   TextureSpec t;
   const auto image = member(node, "image");
   if (!image) fail(node, name(node) + " needs an \"image\": {\"file\": ...} or {\"generator\": ...}");
@@ -37,7 +37,27 @@ TextureSpec SceneReader::parseTexture(const JsonNode& node) const {
   }
   if (auto n = member(node, "border")) t.sampler.border = color(*n);
   if (auto n = member(node, "env")) t.env = choice(*n, scene_names::kEnvModes);
+  if (auto n = member(node, "upload")) t.upload = parsePixelUpload(*n, node);
   return t;
+}
+
+// "upload": {"format": "rgb" | "rgba" = "rgb", "alignment": 1 | 2 | 4 | 8 = 4}
+// (docs/scenes.md). One level as given: the student unpacks or uploads the
+// rows, so nothing else may build levels from them.
+PixelUpload SceneReader::parsePixelUpload(const JsonNode& node, const JsonNode& texture) const {
+  expectObject(node, "{\"format\": \"rgb\", \"alignment\": 1}");
+  checkKeys(node, {"format", "alignment"});
+  PixelUpload upload;
+  if (auto n = member(node, "format")) upload.components = choice(*n, scene_names::kPixelFormats);
+  if (auto n = member(node, "alignment")) {
+    upload.alignment = static_cast<int>(integer(*n, 1, 8));
+    if (upload.alignment != 1 && upload.alignment != 2 && upload.alignment != 4 && upload.alignment != 8)
+      fail(*n, n->path + " must be 1, 2, 4 or 8" + kGlInvalid + "; got " + std::to_string(upload.alignment));
+  }
+  for (const char* key : {"mipmaps", "rescale_to_power_of_two"})
+    if (auto n = member(texture, key); n && boolean(*n))
+      failAtKey(*n, n->path + " cannot be used with \"upload\", which hands over one level as it is; remove it");
+  return upload;
 }
 
 // {"file": "path"} (relative to the scene's folder, or absolute) or

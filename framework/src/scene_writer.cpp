@@ -174,6 +174,8 @@ Json texture(const TextureSpec& t, const Paths& paths) {
   }
   unlessDefault(out, "border", s.border, fallback.sampler.border, color);
   unlessDefault(out, "env", t.env, fallback.env, [](EnvMode e) { return name(names::kEnvModes, e); });
+  if (t.upload)
+    out["upload"] = {{"format", name(names::kPixelFormats, t.upload->components)}, {"alignment", t.upload->alignment}};
   return out;
 }
 

@@ -4,6 +4,7 @@
 #include "shadelab/student_error.h"
 #include "shadelab/texture_images.h"
 
+#include <cstdint>
 #include <string>
 
 namespace shadelab::detail {
@@ -12,10 +13,53 @@ namespace {
 std::string size(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
 }  // namespace
 
+PixelRows packRows(const Texture8& image, const PixelUpload& upload) {
+  PixelRows rows;
+  rows.width = image.width;
+  rows.height = image.height;
+  rows.components = upload.components;
+  rows.alignment = upload.alignment;
+  const auto stride = [&](int alignment) {
+    return (std::size_t(image.width) * upload.components + alignment - 1) / alignment * alignment;
+  };
+  const std::size_t written = stride(upload.alignment);
+  rows.bytes.assign(std::size_t(image.height) * stride(8) + 8, 0);
+  for (int j = 0; j < image.height; ++j) {
+    std::uint8_t* row = &rows.bytes[j * written];
+    for (std::size_t b = std::size_t(image.width) * upload.components; b < written; ++b)
+      row[b] = b % 2 ? 0xff : 0x00;  // padding: alternately black and full
+    for (int i = 0; i < image.width; ++i)
+      for (int c = 0; c < upload.components; ++c)
+        row[std::size_t(i) * upload.components + c] = image.rgba[(std::size_t(j) * image.width + i) * 4 + c];
+  }
+  return rows;
+}
+
+namespace {
+
+// The student's EX3.17 of the packed rows, checked for its size.
+Texture8 unpacked(const TextureSpec& spec, const Ex03Table& ex) {
+  const Texture8& image = spec.image;
+  Texture8 t = ex.unpackPixels(packRows(image, *spec.upload));
+  if (t.width != image.width || t.height != image.height || t.rgba.size() != std::size_t(image.width) * image.height * 4)
+    throw StudentError("EX3.17 unpackPixels", "made " + size(t.width, t.height) + " texels with " +
+                                                  std::to_string(t.rgba.size()) + " bytes of " +
+                                                  size(image.width, image.height) + " pixels; expected " +
+                                                  std::to_string(std::size_t(image.width) * image.height * 4));
+  return t;
+}
+
+}  // namespace
+
 PreparedTexture prepareTexture(const TextureSpec& spec, const Ex03Table& ex) {
   PreparedTexture p;
   p.sampler = spec.sampler;
   p.env = spec.env;
+  if (spec.upload) {
+    p.levels8.push_back(unpacked(spec, ex));
+    p.levels.push_back(textures::toFloat(p.levels8.back()));
+    return p;
+  }
   Texture8 base = spec.image;
   if (spec.rescale_to_power_of_two) {
     const int w = ex.nearestPowerOfTwo(base.width), h = ex.nearestPowerOfTwo(base.height);

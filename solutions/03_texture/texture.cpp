@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <utility>
 #include <string_view>
 #include <cstdlib>
 
@@ -275,6 +277,31 @@ CubeFace cubeMapFace(const Vec3& d, Vec2& st) {
   return face;
 }
 
+int unpackRowStride(int width, int components, int alignment) {
+  const int row = width * components;
+  if (mistake("RowStrideIgnoresAlignment")) return row;  // right only where rows need no padding
+  if (mistake("RowStrideRoundsDown")) return row / alignment * alignment;
+  return (row + alignment - 1) / alignment * alignment;
+}
+
+Texture8 unpackPixels(const PixelRows& p) {
+  Texture8 t;
+  t.width = p.width;
+  t.height = p.height;
+  t.rgba.resize(std::size_t(p.width) * p.height * 4);
+  // The padding counted as if it were pixels:
+  const int stride = mistake("UnpackStrideIgnored") ? p.width * p.components
+                                                    : unpackRowStride(p.width, p.components, p.alignment);
+  for (int j = 0; j < p.height; ++j)
+    for (int i = 0; i < p.width; ++i) {
+      const std::uint8_t* pixel = &p.bytes[std::size_t(j) * stride + std::size_t(i) * p.components];
+      std::uint8_t* texel = &t.rgba[(std::size_t(j) * p.width + i) * 4];
+      for (int c = 0; c < 4; ++c) texel[c] = c < p.components ? pixel[c] : 255;
+      if (mistake("UnpackReadsBgr") && p.components >= 3) std::swap(texel[0], texel[2]);
+    }
+  return t;
+}
+
 unsigned createTexture(const std::vector<Texture8>& levels, const SamplerState& s) {
   GLuint name = 0;
   glGenTextures(1, &name);
@@ -328,6 +355,14 @@ unsigned createCubeMap(const std::array<Texture8, 6>& faces) {
   glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
   return name;
+}
+
+void uploadPixels(const PixelRows& p) {
+  // Left at GL's default 4, rows written 1-, 2- or 8-aligned are read from the wrong place:
+  if (!mistake("UnpackAlignmentNotSet"))
+    glPixelStorei(GL_UNPACK_ALIGNMENT, mistake("UnpackAlignmentAlwaysOne") ? 1 : p.alignment);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, p.width, p.height, 0, p.components == 3 ? GL_RGB : GL_RGBA,
+               GL_UNSIGNED_BYTE, p.bytes.data());
 }
 
 }  // namespace shadelab::ex03

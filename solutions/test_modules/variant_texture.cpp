@@ -11,7 +11,8 @@
 //   - gluScaleImage with each output row's and column's spans of input pixels
 //     computed once, in the same float operations in the same order (bit for bit);
 //   - nearestPowerOfTwo from the bits of n; t of the sphere map through acos;
-//     DECAL as one fused multiply-add; cube-map coordinates by a reciprocal.
+//     DECAL as one fused multiply-add; cube-map coordinates by a reciprocal;
+//   - the row stride as the remainder made up, rows unpacked with a moving pointer.
 // Each is equal in real arithmetic (or exactly equal, where GL is exact), so it
 // must score full marks on every scene.
 #include "shadelab/api/ex03_texture.h"
@@ -25,6 +26,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstdint>
 #include <utility>
 
 namespace shadelab::ex03 {
@@ -316,6 +318,34 @@ unsigned createCubeMap(const std::array<Texture8, 6>& faces) {
   for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
     glTexParameteri(GL_TEXTURE_CUBE_MAP, wrap, GL_CLAMP_TO_EDGE);
   return name;
+}
+
+// The stride as the remainder made up to the alignment; rows unpacked with a
+// moving pointer; the upload's format from the component count by table.
+int unpackRowStride(int width, int components, int alignment) {
+  const int row = width * components, rest = row % alignment;
+  return rest == 0 ? row : row + (alignment - rest);
+}
+
+Texture8 unpackPixels(const PixelRows& pixels) {
+  Texture8 out{pixels.width, pixels.height, {}};
+  out.rgba.reserve(std::size_t(pixels.width) * pixels.height * 4);
+  const std::size_t stride = unpackRowStride(pixels.width, pixels.components, pixels.alignment);
+  for (int j = 0; j < pixels.height; ++j) {
+    const std::uint8_t* in = pixels.bytes.data() + stride * j;
+    for (int i = 0; i < pixels.width; ++i, in += pixels.components) {
+      out.rgba.insert(out.rgba.end(), in, in + pixels.components);
+      if (pixels.components == 3) out.rgba.push_back(255);
+    }
+  }
+  return out;
+}
+
+void uploadPixels(const PixelRows& pixels) {
+  static const GLenum kFormat[] = {0, GL_RED, GL_RG, GL_RGB, GL_RGBA};
+  glPixelStorei(GL_UNPACK_ALIGNMENT, pixels.alignment);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, pixels.width, pixels.height, 0, kFormat[pixels.components],
+               GL_UNSIGNED_BYTE, pixels.bytes.data());
 }
 
 }  // namespace shadelab::ex03

@@ -501,6 +501,39 @@ TEST(Mistakes, ColorMaterialModeNotSetFailsOnlyGlTrackingOfAnotherMode) {
   });
 }
 
+// Unpacking: textures handed over as client rows ("upload"), and whether their rows carry padding.
+int stride(int row_bytes, int alignment) { return (row_bytes + alignment - 1) / alignment * alignment; }
+bool anyUpload(const shadelab::Scene& s, const std::function<bool(int row_bytes, int alignment)>& f) {
+  return any(s, [&](const auto& o) {
+    return o.texture && o.texture->upload &&
+           f(o.texture->image.width * o.texture->upload->components, o.texture->upload->alignment);
+  });
+}
+bool paddedRows(int row_bytes, int alignment) { return stride(row_bytes, alignment) != row_bytes; }
+bool unpacksInCpp(const shadelab::Scene& s) { return s.pipeline != shadelab::Pipeline::Gl; }
+TEST(Mistakes, RowStrideIgnoresAlignmentFailsOnlyCppPaddedRows) {
+  expectFailsExactlyWhere("RowStrideIgnoresAlignment", [](const auto& s) { return unpacksInCpp(s) && anyUpload(s, paddedRows); });
+}
+TEST(Mistakes, RowStrideRoundsDownFailsOnlyCppPaddedRows) {
+  expectFailsExactlyWhere("RowStrideRoundsDown", [](const auto& s) { return unpacksInCpp(s) && anyUpload(s, paddedRows); });
+}
+TEST(Mistakes, UnpackStrideIgnoredFailsOnlyCppPaddedRows) {
+  expectFailsExactlyWhere("UnpackStrideIgnored", [](const auto& s) { return unpacksInCpp(s) && anyUpload(s, paddedRows); });
+}
+TEST(Mistakes, UnpackReadsBgrFailsOnlyCppUploads) {
+  expectFailsExactlyWhere("UnpackReadsBgr", [](const auto& s) {
+    return unpacksInCpp(s) && anyUpload(s, [](int, int) { return true; });
+  });
+}
+TEST(Mistakes, UnpackAlignmentNotSetFailsOnlyGlRowsNotFourAligned) {
+  expectFailsExactlyWhere("UnpackAlignmentNotSet", [](const auto& s) {
+    return drawnByGl(s) && anyUpload(s, [](int row, int a) { return stride(row, a) != stride(row, 4); });
+  });
+}
+TEST(Mistakes, UnpackAlignmentAlwaysOneFailsOnlyGlPaddedRows) {
+  expectFailsExactlyWhere("UnpackAlignmentAlwaysOne", [](const auto& s) { return drawnByGl(s) && anyUpload(s, paddedRows); });
+}
+
 // The names the solution files test with mistake("Name"), each once.
 std::set<std::string> mistakesInSolutions() {
   std::set<std::string> names;
@@ -537,7 +570,7 @@ TEST(Mistakes, CatalogueSolutionsModulesAndTestsAgree) {
   }
   EXPECT_EQ(in_solutions, std::set<std::string>(in_json.begin(), in_json.end()))
       << "the solutions' mistake(\"Name\") tests and mistakes.json name different mistakes";
-  EXPECT_GE(in_json.size(), 68u);
+  EXPECT_GE(in_json.size(), 74u);
 
   const std::set<std::string> names(in_json.begin(), in_json.end());
   for (const auto& file : fs::directory_iterator(fs::path(SHADELAB_BUILD_DIR) / "modules")) {

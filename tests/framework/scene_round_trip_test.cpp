@@ -83,6 +83,7 @@ void compareObjects(Differences& d, const std::string& at, const Object& a, cons
   d.field(at + ".sphere_mapping", a.sphere_mapping, b.sphere_mapping);
   d.field(at + ".texcoord_scale", a.texcoord_scale, b.texcoord_scale);
   d.field(at + ".texcoord_offset", a.texcoord_offset, b.texcoord_offset);
+  d.field(at + ".color_material", a.color_material, b.color_material);
   d.field(at + ".texture", a.texture.has_value(), b.texture.has_value());
   if (!a.texture || !b.texture) return;
   const TextureSpec &ta = *a.texture, &tb = *b.texture;
@@ -97,6 +98,10 @@ void compareObjects(Differences& d, const std::string& at, const Object& a, cons
           std::pair(tb.sampler.wrap_s, tb.sampler.wrap_t));
   d.field(at + ".texture.border", ta.sampler.border, tb.sampler.border);
   d.field(at + ".texture.env", ta.env, tb.env);
+  const auto upload = [](const TextureSpec& t) {
+    return t.upload ? std::tuple(true, t.upload->components, t.upload->alignment) : std::tuple(false, 0, 0);
+  };
+  d.field(at + ".texture.upload", upload(ta), upload(tb));
 }
 
 void compareLights(Differences& d, const std::string& at, const Light& a, const Light& b) {
@@ -251,15 +256,17 @@ constexpr const char* kEveryKey = R"({
      "transform": {"scale": 0.5}, "normals": "face"},
     {"mesh": {"kind": "quad"}, "colors_ub": [[255, 0, 0], [0, 128, 0], [0, 0, 7], [1, 2, 3]],
      "draw": "colored_mesh_3ub", "texture": {"image": {"file": "face.ppm"}, "wrap": "clamp_to_edge"}},
-    {"mesh": {"kind": "torus", "major_radius": 2, "minor_radius": 0.5, "rings": 6, "sides": 5}},
-    {"mesh": {"kind": "plane", "nx": 2, "ny": 3}, "texture": {"image": {"generator": "uv_grid", "size": [4, 4]}},
+    {"mesh": {"kind": "torus", "major_radius": 2, "minor_radius": 0.5, "rings": 6, "sides": 5},
+     "color_material": "specular"},
+    {"mesh": {"kind": "plane", "nx": 2, "ny": 3}, "texture": {"image": {"generator": "uv_grid", "size": [4, 4]},
+                                                              "upload": {"format": "rgba", "alignment": 8}},
      "texcoords": "sphere"},
     {"mesh": {"kind": "polygon", "sides": 5}}, {"mesh": {"kind": "cube"}},
     {"draw": "parallelogram", "color": [1, 0, 0]},
     {"mesh": {"kind": "obj", "file": "tri.obj"}},
     {"mesh": {"kind": "cube"}, "draw": "framework", "color": [0.5, 0.25, 1]}
   ],
-  "lighting": false,
+  "lighting": true,
   "lights": [{"kind": "spot", "position": [1, 2, 3, 1], "ambient": [0.1, 0.1, 0.1], "diffuse": [0.5, 0.5, 0.5],
               "specular": [0.2, 0.2, 0.2], "spot_direction": [0, -1, 0], "spot_exponent": 10,
               "spot_cutoff": 45, "attenuation": [1, 0.5, 0.25]},
@@ -298,6 +305,9 @@ TEST_F(SceneRoundTripFiles, TheComparisonSeesEachChangedField) {
   EXPECT_EQ(changed([](Scene& s) { s.objects[0].texture->image.rgba[0] ^= 1; }), "objects[0].texture.image.rgba");
   EXPECT_EQ(changed([](Scene& s) { s.lights[0].quadratic_attenuation = 0; }), "lights[0].attenuation");
   EXPECT_EQ(changed([](Scene& s) { s.light_model.two_side = false; }), "light_model.two_side");
+  EXPECT_EQ(changed([](Scene& s) { s.objects[3].color_material = ColorMaterialMode::Emission; }),
+            "objects[3].color_material");
+  EXPECT_EQ(changed([](Scene& s) { s.objects[4].texture->upload->alignment = 2; }), "objects[4].texture.upload");
   EXPECT_EQ(changed([](Scene& s) { s.fog->end = 8; }), "fog.end");
   EXPECT_EQ(changed([](Scene& s) { s.fog.reset(); }), "fog");
   EXPECT_EQ(changed([](Scene& s) { s.background_cube_map_images[2].cells = 8; }), "background_cube_map[2].cells");

@@ -30,7 +30,8 @@ namespace shadelab {
   X(glGetProgramInfoLog) X(glUseProgram) X(glDeleteProgram) X(glGetUniformLocation)       \
   X(glUniformMatrix4fv) X(glUniform1f) X(glGenBuffers) X(glBindBuffer) X(glBufferData)                   \
   X(glDeleteBuffers) X(glGenVertexArrays) X(glBindVertexArray) X(glDeleteVertexArrays)    \
-  X(glVertexAttribPointer) X(glEnableVertexAttribArray) X(glDrawArrays)
+  X(glVertexAttribPointer) X(glEnableVertexAttribArray) X(glDrawArrays)                 \
+  X(glGenTextures) X(glBindTexture) X(glTexParameteri) X(glTexParameterfv)
 
 struct GlApi {
 #define SHADELAB_GL_MEMBER(name) decltype(&::name) name = nullptr;

@@ -93,6 +93,14 @@ struct TextureImageSpec {
 
 // An object's texture as the scene file describes it; the pipelines build the
 // texture GL receives from it with the student's functions (rescaling, mipmaps).
+// "upload": the image handed over as client pixels (PixelRows) of this format
+// and row alignment, unpacked by the student's EX3.16/EX3.17 or uploaded by
+// EX3.18, instead of the RGBA levels EX3.12 receives.
+struct PixelUpload {
+  int components = 3;  // "rgb" 3, "rgba" 4
+  int alignment = 4;   // 1, 2, 4 or 8: how the framework writes the rows
+};
+
 struct TextureSpec {
   std::string description;  // "checkerboard 64x64", a file name, ...
   TextureImageSpec source;
@@ -101,6 +109,7 @@ struct TextureSpec {
   bool mipmaps = false;                  // levels by EX3.4 down to 1x1
   SamplerState sampler;
   EnvMode env = EnvMode::Modulate;
+  std::optional<PixelUpload> upload;  // one level, as given (no mipmaps, no rescaling)
 };
 
 // Which key gave an object's per-vertex colors (Mesh::colors holds them all).

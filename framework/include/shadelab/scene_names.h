@@ -31,6 +31,8 @@ inline constexpr EnumName<ColorMaterialMode> kColorMaterialModes[] = {
     {"none", ColorMaterialMode::None},         {"ambient", ColorMaterialMode::Ambient},
     {"diffuse", ColorMaterialMode::Diffuse},   {"specular", ColorMaterialMode::Specular},
     {"emission", ColorMaterialMode::Emission}, {"ambient_and_diffuse", ColorMaterialMode::AmbientAndDiffuse}};
+// glTexImage2D's format of client pixels: the components per pixel.
+inline constexpr EnumName<int> kPixelFormats[] = {{"rgb", 3}, {"rgba", 4}};
 inline constexpr EnumName<NormalSource> kNormals[] = {
     {"mesh", NormalSource::Mesh}, {"face", NormalSource::Face}, {"smooth", NormalSource::Smooth}};
 inline constexpr EnumName<MeshSpec::Kind> kMeshKinds[] = {

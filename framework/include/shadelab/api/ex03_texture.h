@@ -90,6 +90,19 @@ Color4 textureEnvironment(EnvMode mode, const Color4& fragment, const Color4& te
 //        st = ((sc / |ma| + 1) / 2, (tc / |ma| + 1) / 2).
 CubeFace cubeMapFace(const Vec3& direction, Vec2& st);
 
+// EX3.16 The bytes from the start of one row of client pixels to the next, as
+//        glTexImage2D's unpacking computes it for GL_UNSIGNED_BYTE: a row holds
+//        width * components bytes, rounded up to a multiple of alignment
+//        (width >= 1, components 1..4, alignment 1, 2, 4 or 8).
+//        (5, 3, 4) -> 16; (4, 3, 4) -> 12; (5, 3, 1) -> 15; (1, 3, 8) -> 8.
+int unpackRowStride(int width, int components, int alignment);
+
+// EX3.17 The texels GL makes of `pixels`: texel (i, j), component c, is
+//        bytes[j * unpackRowStride(width, components, alignment) + i * components + c];
+//        an RGB pixel gets alpha 255 (GL completes a missing alpha with 1).
+//        Returns width x height RGBA texels, row 0 first.
+Texture8 unpackPixels(const PixelRows& pixels);
+
 // ---- GL track -------------------------------------------------------------------
 
 // EX3.12 Create a 2D texture from the mipmap levels (levels[0] = base; upload
@@ -111,6 +124,15 @@ void drawTexturedMesh(const Mesh& mesh);
 //        Return its name; it stays bound.
 unsigned createCubeMap(const std::array<Texture8, 6>& faces);
 
+// EX3.18 Upload `pixels` as level 0 of the bound GL_TEXTURE_2D (the framework
+//        has created it and set its filters): glPixelStorei(GL_UNPACK_ALIGNMENT,
+//        pixels.alignment), then glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width,
+//        height, 0, GL_RGB (3 components) or GL_RGBA (4), GL_UNSIGNED_BYTE,
+//        bytes). GL's default alignment is 4: without the call, rows written
+//        with another alignment are read from the wrong place and the picture
+//        shears.
+void uploadPixels(const PixelRows& pixels);
+
 }  // namespace shadelab::ex03
 
 // ---- The list of this exercise's functions (framework use) ------------------
@@ -131,4 +153,7 @@ unsigned createCubeMap(const std::array<Texture8, 6>& faces);
   X(EX3_12, createTexture, Gl)           \
   X(EX3_13, setTextureEnvironment, Gl)   \
   X(EX3_14, drawTexturedMesh, Gl)        \
-  X(EX3_15, createCubeMap, Gl)
+  X(EX3_15, createCubeMap, Gl)          \
+  X(EX3_16, unpackRowStride, Math)       \
+  X(EX3_17, unpackPixels, Math)          \
+  X(EX3_18, uploadPixels, Gl)

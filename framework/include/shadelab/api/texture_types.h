@@ -33,6 +33,20 @@ struct Texture8 {
   std::vector<std::uint8_t> rgba;
 };
 
+// Pixels in client memory as glTexImage2D reads them with GL_UNSIGNED_BYTE
+// (GL 2.1 §3.6.2, "Unpacking"): `components` bytes per pixel (3: GL_RGB,
+// 4: GL_RGBA), rows from the bottom (row 0 is t = 0), and each row starts at
+// a multiple of `alignment` bytes (1, 2, 4 or 8: how the rows were written,
+// which GL_UNPACK_ALIGNMENT must repeat); the bytes between one row's last
+// pixel and the next row's first are padding. `bytes` holds at least `height`
+// such rows.
+struct PixelRows {
+  int width = 0, height = 0;
+  int components = 3;
+  int alignment = 4;
+  std::vector<std::uint8_t> bytes;
+};
+
 // The same texels as floats in [0,1] (byte / 255), for sampling in C++.
 // texel(i, j): column i (along s), row j (along t).
 struct Texture {

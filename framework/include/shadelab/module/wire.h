@@ -97,6 +97,8 @@ void put(Writer& w, const Texture& t);
 void get(Reader& r, Texture& t);
 void put(Writer& w, const Texture8& t);
 void get(Reader& r, Texture8& t);
+void put(Writer& w, const PixelRows& p);
+void get(Reader& r, PixelRows& p);
 
 template <typename T>
 void put(Writer& w, const std::vector<T>& v) {
@@ -148,5 +150,11 @@ inline void put(Writer& w, const Texture& t) { put(w, t.width), put(w, t.height)
 inline void get(Reader& r, Texture& t) { get(r, t.width), get(r, t.height), get(r, t.texels); }
 inline void put(Writer& w, const Texture8& t) { put(w, t.width), put(w, t.height), put(w, t.rgba); }
 inline void get(Reader& r, Texture8& t) { get(r, t.width), get(r, t.height), get(r, t.rgba); }
+inline void put(Writer& w, const PixelRows& p) {
+  put(w, p.width), put(w, p.height), put(w, p.components), put(w, p.alignment), put(w, p.bytes);
+}
+inline void get(Reader& r, PixelRows& p) {
+  get(r, p.width), get(r, p.height), get(r, p.components), get(r, p.alignment), get(r, p.bytes);
+}
 
 }  // namespace shadelab::wire
