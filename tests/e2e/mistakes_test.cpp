@@ -17,12 +17,6 @@ using namespace e2e;
 
 namespace {
 
-// How many exercises there are (shadelab/module/exercises.h): a mistake can show
-// in its own exercise's scenes and in any later one's.
-#define SHADELAB_COUNT_EXERCISE(number, ns, Table, FUNCTIONS) +1
-constexpr int kExercises = 0 SHADELAB_EXERCISES(SHADELAB_COUNT_EXERCISE);
-#undef SHADELAB_COUNT_EXERCISE
-
 struct Graded {
   std::set<std::string> failing, passing, failing_public;
   std::set<std::string> named;    // failing scenes whose report names this very mistake (alone or with look-alikes)
@@ -30,7 +24,35 @@ struct Graded {
   std::set<std::string> terms_undeclared;  // failing scenes whose wrong terms the catalogue's "terms" leave out
   std::set<std::string> mislocalised;  // failing scenes whose "look at" is not a task the mistake's hint names
   std::map<std::string, shadelab::Scene> scenes;
+  std::size_t not_calling = 0;  // scenes left out: they call none of the mistake's tasks, so they pass
 };
+
+// Every scene with the functions its reference recorded (`shadelab list`).
+const nlohmann::json& listedScenes() {
+  static const nlohmann::json scenes = [] {
+    const CommandResult run = runShadelab("list --json --held-out");
+    EXPECT_EQ(run.exit_code, 0) << run.output;
+    return nlohmann::json::parse(run.output);
+  }();
+  return scenes;
+}
+
+// "02_lighting/spot_gl" for each refs/mistakes/spot_gl.<mistake>.png, public and held-out.
+std::set<std::string> scenesWithStoredImage(const std::string& mistake) {
+  std::set<std::string> ids;
+  for (const char* side : {"exercises", "solutions"})
+    for (const auto& exercise : fs::directory_iterator(fs::path(SHADELAB_SOURCE_ROOT) / side)) {
+      const fs::path folder = exercise.path() / "refs" / "mistakes";
+      if (!fs::is_directory(folder)) continue;
+      const std::string suffix = "." + mistake + ".png";
+      for (const auto& image : fs::directory_iterator(folder)) {
+        const std::string name = image.path().filename().string();
+        if (name.size() > suffix.size() && name.ends_with(suffix))
+          ids.insert(exercise.path().filename().string() + "/" + name.substr(0, name.size() - suffix.size()));
+      }
+    }
+  return ids;
+}
 
 Graded gradeMistake(const std::string& mistake) {
   // The tasks the mistake lies in: the tags its hint names, "(EX2.3)".
@@ -38,20 +60,29 @@ Graded gradeMistake(const std::string& mistake) {
   const std::string hint = entry["hint"];
   const std::set<std::string> declared_terms(entry["terms"].begin(), entry["terms"].end());
   std::set<std::string> tasks;
-  int exercise = 99;
-  static const std::regex tag(R"(EX(\d+)\.\d+)");
-  for (auto it = std::sregex_iterator(hint.begin(), hint.end(), tag); it != std::sregex_iterator(); ++it) {
+  static const std::regex tag(R"(EX\d+\.\d+)");
+  for (auto it = std::sregex_iterator(hint.begin(), hint.end(), tag); it != std::sregex_iterator(); ++it)
     tasks.insert(it->str());
-    exercise = std::min(exercise, std::stoi((*it)[1].str()));
-  }
-  // A scene of an earlier exercise calls none of this exercise's functions
-  // (an exercise builds on the ones before it), so the bug cannot show there.
+  // The bug lies in the tasks its hint names, so only a scene that calls one of
+  // them (the functions recorded with its reference) can show it: the others
+  // run the very code the reference ran. Grading only those keeps the suite's
+  // time to the scenes that matter; the scenes with a stored image of the
+  // mistake must be among them, or the hint names the wrong task.
   std::string scenes;
-  for (int e = exercise; e <= kExercises; ++e) scenes += " --scenes '0" + std::to_string(e) + "_*'";
+  std::set<std::string> selected;
+  for (const auto& scene : listedScenes())
+    for (const auto& function : scene["functions"])
+      if (tasks.count(function.get<std::string>().substr(0, function.get<std::string>().find(' '))))
+        selected.insert(scene["id"].get<std::string>());
+  for (const auto& id : selected) scenes += " --scenes '" + id + "'";
+  for (const auto& id : scenesWithStoredImage(mistake))
+    EXPECT_TRUE(selected.count(id)) << mistake << " has a stored image of " << id
+                                    << ", which calls none of the tasks its hint names";
   const fs::path json = tempDir(mistake) / "grade.json";
   const CommandResult run = runShadelab("grade --held-out --unit-tests" + scenes + " --impl " +
                                         moduleFile("shadelab_mistake_" + mistake).string() + " --json " + json.string());
   Graded g;
+  g.not_calling = listedScenes().size() - selected.size();
   EXPECT_EQ(run.exit_code, 1) << mistake << " must fail something:\n" << run.output;
   const nlohmann::json report = readJson(json);
   for (const auto& s : report["scenes"]) {
@@ -90,7 +121,7 @@ void expectFailsExactlyWhere(const std::string& mistake, const std::function<boo
   if (!haveSolutions()) GTEST_SKIP() << "no solutions/ (student kit)";
   const Graded g = gradeMistake(mistake);
   EXPECT_FALSE(g.failing_public.empty()) << mistake << " fails no public scene: no public scene catches it";
-  EXPECT_FALSE(g.passing.empty()) << mistake << " passes no scene";
+  EXPECT_TRUE(!g.passing.empty() || g.not_calling > 0) << mistake << " passes no scene";
   EXPECT_FALSE(g.named.empty()) << "the report names " << mistake << " on no scene it breaks (refs/mistakes/ images "
                                 << "missing? run `shadelab refs update --only mistakes`)";
   for (const auto& id : g.failing)

@@ -37,61 +37,70 @@ class Expected {
   std::map<std::size_t, std::pair<Image, Image>> loaded_;
 };
 
-// Renders `indices` (failing scenes) with `replaced` from the reference and
-// records `replaced` in each scene it makes pass. Only pass or fail is kept:
-// the render's image and message are the student's code's to shape.
-int tryReplacement(std::vector<SceneGrade>& grades, const std::vector<Scene>& scenes, Expected& expected,
-                   const std::vector<std::size_t>& indices, const std::vector<std::string>& replaced,
-                   const GradeOptions& options) {
-  if (indices.empty()) return 0;
+// One substitution to try: scene `scene` rendered with `replaced` taken from the reference.
+struct Trial {
+  std::size_t scene;
+  std::vector<std::string> replaced;
+};
+
+// Renders every trial in one run of the workers (one sandbox and one set of
+// engines for all, not one per function), and says which made their scene
+// pass. Only pass or fail is kept: the image and message are the student's
+// code's to shape.
+std::vector<bool> tryAll(const std::vector<SceneGrade>& grades, const std::vector<Scene>& scenes, Expected& expected,
+                         const std::vector<Trial>& trials, const GradeOptions& options) {
+  std::vector<bool> fixed(trials.size(), false);
+  if (trials.empty()) return fixed;
   std::vector<const Scene*> batch;
-  for (std::size_t i : indices) batch.push_back(&scenes[i]);
   WorkerOptions workers = options.workers;
   workers.donor = options.reference_module;
-  workers.substituted = replaced;
-  const auto results = renderInWorkers(batch, workers);
-  for (std::size_t k = 0; k < indices.size(); ++k) {
-    SceneGrade& g = grades[indices[k]];
-    if (results[k].outcome != Outcome::Rendered) continue;
-    const auto& [reference, envelope] = expected.of(indices[k]);
-    const Comparison c = compareImages(results[k].render.image, reference, g.tolerance, envelope);
-    if (c.passed)
-      for (const auto& f : replaced) g.localisation.fixed_by.push_back(f);
+  for (const Trial& t : trials) {
+    batch.push_back(&scenes[t.scene]);
+    workers.substitutions.push_back(t.replaced);
   }
-  return static_cast<int>(indices.size());
+  const auto results = renderInWorkers(batch, workers);
+  for (std::size_t k = 0; k < trials.size(); ++k) {
+    if (results[k].outcome != Outcome::Rendered) continue;
+    const auto& [reference, envelope] = expected.of(trials[k].scene);
+    fixed[k] = compareImages(results[k].render.image, reference, grades[trials[k].scene].tolerance, envelope).passed;
+  }
+  return fixed;
 }
 
 int substitute(std::vector<SceneGrade>& grades, const std::vector<Scene>& scenes,
                const std::vector<std::size_t>& failing, const GradeOptions& options) {
-  int renders = 0;
   Expected expected(grades);
   // A scene that called one function only: replacing it replaces all the
   // student code the scene runs, so the answer is known without a render.
   for (std::size_t i : failing)
     if (grades[i].functions.size() == 1) grades[i].localisation.fixed_by = grades[i].functions;
-  // One batch per function: every other failing scene that called it.
-  for (const std::string& f : declaredFunctions()) {
-    std::vector<std::size_t> calling;
+  // Every function each other failing scene called, in the declarations' order.
+  std::vector<Trial> singles;
+  for (const std::string& f : declaredFunctions())
     for (std::size_t i : failing)
-      if (grades[i].functions.size() > 1 && contains(grades[i].functions, f)) calling.push_back(i);
-    renders += tryReplacement(grades, scenes, expected, calling, {f}, options);
-  }
-  // Pairs, for the scenes no single replacement fixed.
-  std::map<std::pair<std::string, std::string>, std::vector<std::size_t>> pairs;
+      if (grades[i].functions.size() > 1 && contains(grades[i].functions, f)) singles.push_back({i, {f}});
+  const std::vector<bool> single_fixed = tryAll(grades, scenes, expected, singles, options);
+  for (std::size_t k = 0; k < singles.size(); ++k)
+    if (single_fixed[k]) grades[singles[k].scene].localisation.fixed_by.push_back(singles[k].replaced.front());
+  // Pairs, for the scenes no single replacement fixed; the first pair (in
+  // name order) that fixes a scene is the one it reports.
+  std::vector<Trial> pairs;
   for (std::size_t i : failing) {
     const auto& calls = grades[i].functions;
     if (!grades[i].localisation.fixed_by.empty() || calls.size() < 2 || calls.size() > kMaxCallsForPairs) continue;
+    std::vector<std::vector<std::string>> named;
     for (std::size_t a = 0; a < calls.size(); ++a)
-      for (std::size_t b = a + 1; b < calls.size(); ++b) pairs[{calls[a], calls[b]}].push_back(i);
+      for (std::size_t b = a + 1; b < calls.size(); ++b) named.push_back({calls[a], calls[b]});
+    std::sort(named.begin(), named.end());
+    for (auto& pair : named) pairs.push_back({i, std::move(pair)});
   }
-  for (const auto& [pair, indices] : pairs) {
-    std::vector<std::size_t> open;  // not fixed by an earlier pair
-    for (std::size_t i : indices)
-      if (grades[i].localisation.fixed_by.empty()) open.push_back(i);
-    renders += tryReplacement(grades, scenes, expected, open, {pair.first, pair.second}, options);
+  const std::vector<bool> pair_fixed = tryAll(grades, scenes, expected, pairs, options);
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    auto& fixed_by = grades[pairs[k].scene].localisation.fixed_by;
+    if (pair_fixed[k] && fixed_by.empty()) fixed_by = pairs[k].replaced;
   }
   for (std::size_t i : failing) grades[i].localisation.substitution_tried = true;
-  return renders;
+  return static_cast<int>(singles.size() + pairs.size());
 }
 
 std::string joined(const std::vector<std::string>& names, const char* last) {

@@ -217,12 +217,12 @@ std::uint64_t addressSpaceInUse() {
 }
 
 // One scene, in the engine: a fresh module and (renderScene) a fresh GL context.
-WorkerResult renderOne(const Scene& scene, const WorkerOptions& options, const EngineSetup& setup,
-                       const std::string& module_bytes, bool first) {
+WorkerResult renderOne(const Scene& scene, const std::vector<std::string>& substituted, const WorkerOptions& options,
+                       const EngineSetup& setup, const std::string& module_bytes, bool first) {
   WorkerResult r;
   try {
     auto impl = freshModule(options.module, module_bytes, first);
-    if (!options.substituted.empty()) impl->substitute(Implementation::load(options.donor), options.substituted);
+    if (!substituted.empty()) impl->substitute(Implementation::load(options.donor), substituted);
     impl->recordCalls();
     CaughtRender caught = renderCaught(scene, *impl, setup.address_space);
     r.outcome = caught.outcome;
@@ -310,7 +310,9 @@ WorkerResult renderOne(const Scene& scene, const WorkerOptions& options, const E
     getrusage(RUSAGE_SELF, &used);
     limit(RLIMIT_CPU, static_cast<rlim_t>(used.ru_utime.tv_sec + used.ru_stime.tv_sec) + setup.cpu_seconds + 1, cpu_hard);
     fesetenv(&clean_fenv);  // a rounding mode or flush-to-zero set by the previous scene's code
-    const WorkerResult r = renderOne(*scenes[index], options, setup, module_bytes, first);
+    static const std::vector<std::string> kNone;
+    const auto& substituted = index < options.substitutions.size() ? options.substitutions[index] : kNone;
+    const WorkerResult r = renderOne(*scenes[index], substituted, options, setup, module_bytes, first);
     writeResult(r);
     std::fflush(nullptr);
     // An engine that grew past half its address space starts afresh, so that

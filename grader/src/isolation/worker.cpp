@@ -71,6 +71,10 @@ std::vector<WorkerResult> renderInWorkers(const std::vector<const Scene*>& scene
     for (const std::size_t i : order) shuffled.push_back(scenes[i]);
     WorkerOptions in_order = options;
     in_order.shuffle_seed = 0;
+    if (!options.substitutions.empty()) {  // each scene keeps its own
+      in_order.substitutions.clear();
+      for (const std::size_t i : order) in_order.substitutions.push_back(options.substitutions[i]);
+    }
     auto rendered = renderInWorkers(shuffled, in_order);
     std::vector<WorkerResult> results(scenes.size());
     for (std::size_t k = 0; k < order.size(); ++k) results[order[k]] = std::move(rendered[k]);

@@ -60,10 +60,12 @@ struct WorkerOptions {
   Sandbox sandbox = Sandbox::None;
   bool trusted = false;          // the instructor's solutions: keep the grader's user id, no sandbox under Auto
   std::uint64_t address_space_bytes = 0;  // per scene; 0 = defaultAddressSpaceLimit()
-  // Fault localisation: the framework calls these functions ("EX2.3
-  // phongSpecular") from `donor` (the reference solutions) instead of `module`.
+  // Fault localisation: for scene k, the framework calls the functions
+  // substitutions[k] names ("EX2.3 phongSpecular") from `donor` (the reference
+  // solutions) instead of `module`. Empty: no substitution for any scene. One
+  // list per scene, so that every substitution of a run shares its engines.
   std::filesystem::path donor;
-  std::vector<std::string> substituted;
+  std::vector<std::vector<std::string>> substitutions;
   // Non-zero: the engines take the scenes in an order shuffled by this seed
   // (results still come back in the caller's order). The results must not
   // change: no scene depends on the scenes its engine rendered before it.
