@@ -16,30 +16,13 @@ GLenum beginMode(PrimitiveKind kind) {
 
 }  // namespace
 
-void submitMesh(const GlApi& gl, const Mesh& mesh, const std::vector<Color4>* colors) {
+void submitMesh(const GlApi& gl, const Mesh& mesh, const VertexAttributes& a) {
+  const bool normals = a.normals && !mesh.normals.empty();
   gl.glBegin(beginMode(mesh.primitive));
   for (std::uint32_t i : mesh.indices) {
-    if (colors != nullptr) gl.glColor4fv(&(*colors)[i][0]);
-    gl.glVertex3fv(&mesh.positions[i][0]);
-  }
-  gl.glEnd();
-}
-
-void submitTexturedMesh(const GlApi& gl, const Mesh& mesh) {
-  gl.glBegin(beginMode(mesh.primitive));
-  for (std::uint32_t i : mesh.indices) {
-    gl.glTexCoord2fv(&mesh.texcoords[i][0]);
-    if (!mesh.normals.empty()) gl.glNormal3fv(&mesh.normals[i][0]);
-    gl.glVertex3fv(&mesh.positions[i][0]);
-  }
-  gl.glEnd();
-}
-
-void submitLitMesh(const GlApi& gl, const Mesh& mesh) {
-  gl.glBegin(beginMode(mesh.primitive));
-  for (std::uint32_t i : mesh.indices) {
-    gl.glColor4fv(&mesh.colors[i][0]);
-    gl.glNormal3fv(&mesh.normals[i][0]);
+    if (a.colors != nullptr) gl.glColor4fv(&(*a.colors)[i][0]);
+    if (a.texcoords) gl.glTexCoord2fv(&mesh.texcoords[i][0]);
+    if (normals) gl.glNormal3fv(&mesh.normals[i][0]);
     gl.glVertex3fv(&mesh.positions[i][0]);
   }
   gl.glEnd();

@@ -1,8 +1,8 @@
 // Framework internals: students need not read this.
 // The framework drawing a mesh itself through its own GL pointers (never plain
 // gl*, docs/architecture.md §2): the gouraud pipeline's per-vertex colors,
-// objects with "draw": "framework" in the gl pipeline, and lit objects whose
-// vertex colors colour material tracks.
+// objects with "draw": "framework" in the gl pipeline, lit objects whose
+// vertex colors colour material tracks, and textures the framework draws.
 #pragma once
 
 #include "shadelab/api/mesh.h"
@@ -12,16 +12,16 @@
 
 namespace shadelab::detail {
 
-// One glBegin/glEnd in the mesh's primitive mode, visiting mesh.indices in order;
-// each vertex with its colors[i] when `colors` is given, else in the current color.
-void submitMesh(const GlApi& gl, const Mesh& mesh, const std::vector<Color4>* colors = nullptr);
+// What each vertex carries besides its position, issued in this order before
+// its glVertex: glColor (colors[i]; none: the current color), glTexCoord,
+// glNormal (where the mesh has normals).
+struct VertexAttributes {
+  const std::vector<Color4>* colors = nullptr;
+  bool texcoords = false;
+  bool normals = false;
+};
 
-// The same with a glNormal before each glVertex and the mesh's own colors: a lit
-// object of a colour-material scene, in the gl pipeline.
-void submitLitMesh(const GlApi& gl, const Mesh& mesh);
-
-// The same with a glTexCoord before each glVertex (and its glNormal, where the
-// mesh has normals): a texture the framework draws itself.
-void submitTexturedMesh(const GlApi& gl, const Mesh& mesh);
+// One glBegin/glEnd in the mesh's primitive mode, visiting mesh.indices in order.
+void submitMesh(const GlApi& gl, const Mesh& mesh, const VertexAttributes& attributes = {});
 
 }  // namespace shadelab::detail

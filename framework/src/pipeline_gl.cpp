@@ -57,7 +57,7 @@ void drawUploaded(const GlApi& gl, const Object& object, const Ex03Table& ex) {
   gl.glEnable(GL_TEXTURE_2D);
   gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE,
                spec.env == EnvMode::Modulate ? GL_MODULATE : spec.env == EnvMode::Replace ? GL_REPLACE : GL_DECAL);
-  submitTexturedMesh(gl, object.mesh);
+  submitMesh(gl, object.mesh, {.texcoords = true, .normals = true});
   gl.glDisable(GL_TEXTURE_2D);
 }
 
@@ -92,7 +92,7 @@ void drawLit(const GlApi& gl, const Scene& scene, const Implementation& impl, co
     if (object.texture)
       drawTextured(gl, object, impl.ex03());
     else if (color_material)
-      submitLitMesh(gl, object.mesh);  // with its glColor per vertex, which drawLitMesh does not issue
+      submitMesh(gl, object.mesh, {.colors = &object.mesh.colors, .normals = true});  // drawLitMesh issues no glColor
     else
       ex.drawLitMesh(object.mesh);
   }

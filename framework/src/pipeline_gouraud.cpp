@@ -50,7 +50,7 @@ Image renderGouraudPipeline(const GlApi& gl, const Scene& original, const Implem
     };
     if (!scene.lighting || !scene.light_model.two_side) {
       const std::vector<Color4> colors = shadeAll(true);
-      submitMesh(gl, mesh, &colors);
+      submitMesh(gl, mesh, {.colors = &colors});
       continue;
     }
     // Two-sided: GL picks the front or back color per primitive by its facing;
@@ -58,9 +58,9 @@ Image renderGouraudPipeline(const GlApi& gl, const Scene& original, const Implem
     gl.glEnable(GL_CULL_FACE);
     gl.glCullFace(GL_BACK);
     const std::vector<Color4> front = shadeAll(true), back = shadeAll(false);
-    submitMesh(gl, mesh, &front);
+    submitMesh(gl, mesh, {.colors = &front});
     gl.glCullFace(GL_FRONT);
-    submitMesh(gl, mesh, &back);
+    submitMesh(gl, mesh, {.colors = &back});
     gl.glDisable(GL_CULL_FACE);
   }
   gl.glFinish();
