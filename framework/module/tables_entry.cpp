@@ -30,15 +30,16 @@ struct FunctionName {
   constexpr FunctionName(const char (&s)[N]) { std::copy_n(s, N, text); }
 };
 
-template <FunctionName name, typename Pointer>
+// `absent`: stands in for a function the sources do not define.
+template <FunctionName name, typename Pointer, bool absent = false>
 struct Stub;
 
-template <FunctionName name, typename R, typename... Args>
-struct Stub<name, R (*)(Args...)> {
+template <FunctionName name, typename R, typename... Args, bool absent>
+struct Stub<name, R (*)(Args...), absent> {
   static R call(Args...) {
     std::string function = name.text;  // the stubs' spelling: "EX2.1 reflect"
     function[function.find('_')] = '.';
-    throw shadelab::NotImplemented(function);
+    throw shadelab::NotImplemented(function, absent);
   }
 };
 
@@ -61,10 +62,9 @@ SHADELAB_EXERCISES(SHADELAB_WEAK_DECLARATIONS)
 
 // In a stubbed exercise the other branch is discarded: it odr-uses nothing, so
 // the module needs none of that exercise's definitions.
-#define SHADELAB_TABLE_ENTRY(tag, name, track)                                          \
-  using Stub_##name = Stub<#tag " " #name, decltype(&api::name)>;                       \
-  if constexpr (kStubbed) t.name = &Stub_##name::call;                                  \
-  else t.name = &api::name != nullptr ? &api::name : &Stub_##name::call;
+#define SHADELAB_TABLE_ENTRY(tag, name, track)                                              \
+  if constexpr (kStubbed) t.name = &Stub<#tag " " #name, decltype(&api::name)>::call;       \
+  else t.name = &api::name != nullptr ? &api::name : &Stub<#tag " " #name, decltype(&api::name), true>::call;
 #define SHADELAB_TABLE_ENTRY_POINT(number, ns, Table, FUNCTIONS)                                            \
   extern "C" __attribute__((visibility("default"))) const shadelab::Table* shadelab_##ns##_table() {        \
     static const shadelab::Table table = [] {                                                               \

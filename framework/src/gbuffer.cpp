@@ -2,7 +2,6 @@
 #include "gbuffer.h"
 
 #include "framebuffer.h"
-#include "lighting_setup.h"
 #include "shadelab/gl_context.h"
 
 #include <glm/gtc/type_ptr.hpp>

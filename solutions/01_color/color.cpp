@@ -44,7 +44,7 @@ void drawParallelogram(const float color[3]) {
 }
 
 void drawColoredMesh3f(const Mesh& mesh) {
-  glBegin(beginMode(mesh.primitive));
+  glBegin(mistake("MeshAlwaysTriangles") ? GL_TRIANGLES : beginMode(mesh.primitive));  // quads read as triangles
   for (std::uint32_t i : mesh.indices) {
     const Color4& c = mesh.colors[i];
     const bool late = mistake("ColorAfterVertex");  // each vertex then takes the colour set before it

@@ -213,7 +213,8 @@ void drawLitMesh(const Mesh& mesh) {
   for (std::uint32_t i : mesh.indices) {
     const Vec3& n = mesh.normals[i];
     const bool late = mistake("NormalAfterVertex");  // each vertex then takes the previous vertex's normal
-    if (!late) glNormal3f(n.x, n.y, n.z);
+    // Without any glNormal every vertex is lit with GL's default normal (0, 0, 1):
+    if (!late && !mistake("LitMeshNormalNotSet")) glNormal3f(n.x, n.y, n.z);
     const Vec3& p = mesh.positions[i];
     glVertex3f(p.x, p.y, p.z);
     if (late) glNormal3f(n.x, n.y, n.z);

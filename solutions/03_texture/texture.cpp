@@ -107,8 +107,10 @@ int wrapIndex(long long i, int size, WrapMode mode) {
 
 Color4 sampleNearest(const Texture& t, const Vec2& st, WrapMode ws, WrapMode wt, const Color4& border) {
   const double shift = mistake("NearestHalfTexelOff") ? 0.5 : 0.0;  // round(s W) instead of floor
-  return fetch(t, floorIndex(finiteOrZero(st.x) * t.width + shift, t.width),
-               floorIndex(finiteOrZero(st.y) * t.height + shift, t.height), ws, wt, border);
+  // A cast truncates toward zero: s W = -0.25 gives texel 0, not -1.
+  const auto index = [&](double u) { return mistake("NearestIndexCast") ? std::trunc(u) : u; };
+  return fetch(t, floorIndex(index(finiteOrZero(st.x) * t.width + shift), t.width),
+               floorIndex(index(finiteOrZero(st.y) * t.height + shift), t.height), ws, wt, border);
 }
 
 Color4 sampleBilinear(const Texture& t, const Vec2& st, WrapMode ws, WrapMode wt, const Color4& border) {
@@ -323,7 +325,7 @@ unsigned createTexture(const std::vector<Texture8>& levels, const SamplerState& 
 }
 
 void setTextureEnvironment(EnvMode mode) {
-  glEnable(GL_TEXTURE_2D);
+  if (!mistake("TextureNotEnabled")) glEnable(GL_TEXTURE_2D);  // without it GL draws untextured
   const GLint env = mode == EnvMode::Modulate ? GL_MODULATE : mode == EnvMode::Replace ? GL_REPLACE : GL_DECAL;
   if (!mistake("EnvModeNotSet")) glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, env);  // GL's default: MODULATE
 }

@@ -165,7 +165,12 @@ TEST(Batch, ClassOfGoodStubBuggyBrokenAndCheatingSubmissions) {
   for (const auto& scene : readJson(out / "students/dave/report/results.json")["scenes"]) {
     const bool calls_it = scene["id"] == "02_lighting/color_material_gl";
     EXPECT_EQ(scene["status"], calls_it ? "not implemented" : "pass") << scene.dump();
-    if (calls_it) EXPECT_NE(scene["message"].get<std::string>().find("EX2.17 setColorMaterial"), std::string::npos);
+    if (calls_it) {
+      EXPECT_NE(scene["message"].get<std::string>().find("EX2.17 setColorMaterial is not implemented (your sources do "
+                                                         "not define it"),
+                std::string::npos)
+          << scene.dump();
+    }
   }
   EXPECT_EQ(result(book, "mallory").first, "compile error in 01_color/color.cpp")
       << "solutions/ is invisible to the compiler\n" << readText(out / "students/mallory/compile.log");

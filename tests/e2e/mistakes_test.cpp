@@ -565,6 +565,38 @@ TEST(Mistakes, UnpackAlignmentAlwaysOneFailsOnlyGlPaddedRows) {
   expectFailsExactlyWhere("UnpackAlignmentAlwaysOne", [](const auto& s) { return drawnByGl(s) && anyUpload(s, paddedRows); });
 }
 
+TEST(Mistakes, LitMeshNormalNotSetFailsOnlyGlLitMeshes) {
+  expectFailsExactlyWhere("LitMeshNormalNotSet", [](const shadelab::Scene& s) {
+    // GL's default normal is (0, 0, 1): an object whose normals all are that loses nothing.
+    return litByGl(s) && !shadelab::usesColorMaterial(s) && any(s, [](const auto& o) {
+             return !o.texture && std::any_of(o.mesh.normals.begin(), o.mesh.normals.end(),
+                                              [](const auto& n) { return n != shadelab::Vec3(0, 0, 1); });
+           });
+  });
+}
+TEST(Mistakes, NearestIndexCastFailsOnlyCppNearestSamplingBelowZero) {
+  expectFailsExactlyWhere("NearestIndexCast", [](const shadelab::Scene& s) {
+    const bool below_zero = any(s, [](const auto& o) {
+      return o.texture && (o.sphere_mapping || std::any_of(o.mesh.texcoords.begin(), o.mesh.texcoords.end(),
+                                                           [](const auto& st) { return st.x < 0 || st.y < 0; }));
+    });
+    return below_zero && samplesInCpp(s, [](const auto& t) {
+             return t.mag == shadelab::Filter::Nearest || t.min == shadelab::Filter::Nearest;
+           });
+  });
+}
+TEST(Mistakes, TextureNotEnabledFailsOnlyGlTexturesTheStudentSetsUp) {
+  expectFailsExactlyWhere("TextureNotEnabled", [](const shadelab::Scene& s) {
+    return drawnByGl(s) && any(s, [](const auto& o) { return o.texture && !o.texture->upload; });
+  });
+}
+TEST(Mistakes, MeshAlwaysTrianglesFailsOnlyGlFloatMeshesOfQuadsOrPolygons) {
+  expectFailsExactlyWhere("MeshAlwaysTriangles", [](const shadelab::Scene& s) {
+    return unlitGl(s, shadelab::GlDraw::ColoredMesh3f) &&
+           any(s, [](const auto& o) { return o.mesh.primitive != shadelab::PrimitiveKind::Triangles; });
+  });
+}
+
 // The names the solution files test with mistake("Name"), each once.
 std::set<std::string> mistakesInSolutions() {
   std::set<std::string> names;
@@ -601,7 +633,7 @@ TEST(Mistakes, CatalogueSolutionsModulesAndTestsAgree) {
   }
   EXPECT_EQ(in_solutions, std::set<std::string>(in_json.begin(), in_json.end()))
       << "the solutions' mistake(\"Name\") tests and mistakes.json name different mistakes";
-  EXPECT_GE(in_json.size(), 74u);
+  EXPECT_GE(in_json.size(), 78u);
 
   const std::set<std::string> names(in_json.begin(), in_json.end());
   for (const auto& file : fs::directory_iterator(fs::path(SHADELAB_BUILD_DIR) / "modules")) {

@@ -14,7 +14,9 @@ CaughtRender renderCaught(const Scene& scene, const Implementation& impl, std::u
     r.outcome = Outcome::Rendered;
   } catch (const NotImplemented& e) {
     r.outcome = Outcome::NotImplemented;
-    r.message = e.function() + " is not implemented (it still throws NotImplemented)";
+    r.message = e.function() + (e.absent() ? " is not implemented (your sources do not define it with the contract's "
+                                             "signature; an older file?)"
+                                           : " is not implemented (it still throws NotImplemented)");
   } catch (const StudentError& e) {
     r.outcome = Outcome::StudentError;
     r.message = e.what();
