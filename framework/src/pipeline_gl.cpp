@@ -53,7 +53,7 @@ void drawUploaded(const GlApi& gl, const Object& object, const Ex03Table& ex) {
   gl.glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, &spec.sampler.border[0]);
   gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 4);  // GL's default, whatever an earlier upload set
   ex.uploadPixels(packRows(spec.image, *spec.upload));
-  gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 4);  // and back, so no later upload depends on this one's
   gl.glEnable(GL_TEXTURE_2D);
   gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE,
                spec.env == EnvMode::Modulate ? GL_MODULATE : spec.env == EnvMode::Replace ? GL_REPLACE : GL_DECAL);
