@@ -84,7 +84,8 @@ shadelab_add_unit_test(ex03_unit_tests
   exercises/ex03_texture/sample_texture_test.cpp
   exercises/ex03_texture/nearest_power_of_two_test.cpp
   exercises/ex03_texture/scale_image_test.cpp
-  exercises/ex03_texture/sphere_mapping_test.cpp
+  exercises/ex03_texture/lat_long_mapping_test.cpp
+  exercises/ex03_texture/reflection_map_test.cpp
   exercises/ex03_texture/texture_environment_test.cpp
   exercises/ex03_texture/cube_map_face_test.cpp
   exercises/ex03_texture/unpack_test.cpp

@@ -79,10 +79,10 @@ Texture8 scaleImage(const Texture8& image, int out_width, int out_height) {
   throw NotImplemented("EX3.8 scaleImage");
 }
 
-Vec2 sphereMapping(const Vec3& p) {
+Vec2 latLongMapping(const Vec3& p) {
   // TODO(EX3.9): s from the longitude, t from the latitude.
   (void)p;
-  throw NotImplemented("EX3.9 sphereMapping");
+  throw NotImplemented("EX3.9 latLongMapping");
 }
 
 Color4 textureEnvironment(EnvMode mode, const Color4& fragment, const Color4& texel) {
@@ -114,6 +114,20 @@ Texture8 unpackPixels(const PixelRows& pixels) {
   throw NotImplemented("EX3.17 unpackPixels");
 }
 
+Vec3 reflectionVector(const Vec3& eye_position, const Vec3& eye_normal) {
+  // TODO(EX3.19): u = eye_position normalized; r = u - 2 (n . u) n.
+  (void)eye_position;
+  (void)eye_normal;
+  throw NotImplemented("EX3.19 reflectionVector");
+}
+
+Vec2 sphereMapCoords(const Vec3& eye_position, const Vec3& eye_normal) {
+  // TODO(EX3.20): r from EX3.19, m = 2 sqrt(rx^2 + ry^2 + (rz + 1)^2), (rx / m + 1/2, ry / m + 1/2).
+  (void)eye_position;
+  (void)eye_normal;
+  throw NotImplemented("EX3.20 sphereMapCoords");
+}
+
 unsigned createTexture(const std::vector<Texture8>& levels, const SamplerState& sampler) {
   // TODO(EX3.12): glGenTextures, glBindTexture, glTexImage2D per level, glTexParameteri.
   (void)levels;
@@ -143,6 +157,12 @@ void uploadPixels(const PixelRows& pixels) {
   // TODO(EX3.18): glPixelStorei(GL_UNPACK_ALIGNMENT, ...), then glTexImage2D with GL_RGB or GL_RGBA.
   (void)pixels;
   throw NotImplemented("EX3.18 uploadPixels");
+}
+
+void setTexGen(TexGenMode mode) {
+  // TODO(EX3.21): glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, ...) per coordinate, glEnable(GL_TEXTURE_GEN_S), ...
+  (void)mode;
+  throw NotImplemented("EX3.21 setTexGen");
 }
 
 }  // namespace shadelab::ex03

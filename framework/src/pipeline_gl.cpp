@@ -37,28 +37,79 @@ GLint glWrap(WrapMode w) {
   return GL_REPEAT;
 }
 
+// A 2D texture the framework creates and binds, with the sampler state of `spec`
+// (one level until the caller uploads more).
+void bindFrameworkTexture(const GlApi& gl, const SamplerState& sampler, int levels) {
+  GLuint name = 0;
+  gl.glGenTextures(1, &name);
+  gl.glBindTexture(GL_TEXTURE_2D, name);
+  gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, levels - 1);  // mipmap filters read only these
+  gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, glFilter(sampler.mag, MipFilter::None));
+  gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, glFilter(sampler.min, sampler.mip));
+  gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, glWrap(sampler.wrap_s));
+  gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, glWrap(sampler.wrap_t));
+  gl.glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, &sampler.border[0]);
+}
+
+GLint glEnv(EnvMode env) {
+  return env == EnvMode::Modulate ? GL_MODULATE : env == EnvMode::Replace ? GL_REPLACE : GL_DECAL;
+}
+
 // A texture with "upload": the framework creates it and sets its sampler
 // state, the student's uploadPixels (EX3.18) hands GL the client rows, and the
 // framework draws, so the scene grades EX3.18 alone.
 void drawUploaded(const GlApi& gl, const Object& object, const Ex03Table& ex) {
   const TextureSpec& spec = *object.texture;
-  GLuint name = 0;
-  gl.glGenTextures(1, &name);
-  gl.glBindTexture(GL_TEXTURE_2D, name);
-  gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);  // one level: mipmap filters read level 0
-  gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, glFilter(spec.sampler.mag, MipFilter::None));
-  gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, glFilter(spec.sampler.min, spec.sampler.mip));
-  gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, glWrap(spec.sampler.wrap_s));
-  gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, glWrap(spec.sampler.wrap_t));
-  gl.glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, &spec.sampler.border[0]);
+  bindFrameworkTexture(gl, spec.sampler, 1);
   gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 4);  // GL's default, whatever an earlier upload set
   ex.uploadPixels(packRows(spec.image, *spec.upload));
   gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 4);  // and back, so no later upload depends on this one's
   gl.glEnable(GL_TEXTURE_2D);
-  gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE,
-               spec.env == EnvMode::Modulate ? GL_MODULATE : spec.env == EnvMode::Replace ? GL_REPLACE : GL_DECAL);
+  gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, glEnv(spec.env));
   submitMesh(gl, object.mesh, {.texcoords = true, .normals = true});
   gl.glDisable(GL_TEXTURE_2D);
+}
+
+// An object whose texture coordinates GL generates: the framework binds the
+// texture (the object's sphere-map picture, or the background's cube map for
+// a reflection map) and draws with normals only, and the student's setTexGen
+// (EX3.21) makes the coordinates, so the scene grades EX3.21 (and EX3.15 for
+// the cube map) alone. GL_NORMALIZE: GL generates from the transformed normal
+// as it is, the math track from a unit one.
+void drawGenerated(const GlApi& gl, const Object& object, const Ex03Table& ex, const Mat4& view, GLuint cube_map) {
+  const bool reflection = object.texgen == TexGenMode::ReflectionMap;
+  const GLenum target = reflection ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D;
+  if (reflection) {
+    gl.glBindTexture(GL_TEXTURE_CUBE_MAP, cube_map);
+    // GL makes (s, t, r) in eye space, and the cube map holds the world's
+    // directions: the texture matrix turns them back through the view's rotation.
+    gl.glMatrixMode(GL_TEXTURE);
+    gl.glLoadMatrixf(glm::value_ptr(Mat4(glm::transpose(Mat3(view)))));
+    gl.glMatrixMode(GL_MODELVIEW);
+  } else {
+    const PreparedTexture texture = prepareTexture(*object.texture, ex);
+    bindFrameworkTexture(gl, texture.sampler, static_cast<int>(texture.levels8.size()));
+    gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    for (std::size_t level = 0; level < texture.levels8.size(); ++level) {
+      const Texture8& t = texture.levels8[level];
+      gl.glTexImage2D(GL_TEXTURE_2D, static_cast<GLint>(level), GL_RGBA8, t.width, t.height, 0, GL_RGBA,
+                      GL_UNSIGNED_BYTE, t.rgba.data());
+    }
+    gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  }
+  gl.glEnable(target);
+  gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, glEnv(reflection ? EnvMode::Replace : object.texture->env));
+  gl.glEnable(GL_NORMALIZE);
+  ex.setTexGen(object.texgen);
+  submitMesh(gl, object.mesh, {.normals = true});
+  ex.setTexGen(TexGenMode::None);  // the objects after this one take their coordinates from glTexCoord again
+  gl.glDisable(GL_NORMALIZE);
+  gl.glDisable(target);
+  if (reflection) {
+    gl.glMatrixMode(GL_TEXTURE);
+    gl.glLoadIdentity();
+    gl.glMatrixMode(GL_MODELVIEW);
+  }
 }
 
 // A textured object: the student's GL track creates the texture (levels built
@@ -87,7 +138,7 @@ void drawLit(const GlApi& gl, const Scene& scene, const Implementation& impl, co
     gl.glLoadMatrixf(glm::value_ptr(view * object.transform.matrix()));
     // Each object's mode, None included: left on from the object before, colour
     // material would light this one with its glColor instead of its material.
-    if (color_material) ex.setColorMaterial(object.color_material.value_or(ColorMaterialMode::None));
+    if (color_material) ex.setColorMaterial(colorMaterialOf(object));
     ex.setMaterial(object.material);
     if (object.texture)
       drawTextured(gl, object, impl.ex03());
@@ -101,8 +152,9 @@ void drawLit(const GlApi& gl, const Scene& scene, const Implementation& impl, co
 // The cube-map background: the student's cube map on a screen-filling quad at
 // the far plane, each corner carrying its view ray as (s, t, r); GL interpolates
 // them linearly, which is exact for rays through a plane.
-void drawBackground(const GlApi& gl, const Scene& scene, const Ex03Table& ex) {
-  ex.createCubeMap(*scene.background_cube_map);
+// Returns the cube map's name, for the objects that reflect it.
+GLuint drawBackground(const GlApi& gl, const Scene& scene, const Ex03Table& ex) {
+  const GLuint name = ex.createCubeMap(*scene.background_cube_map);
   gl.glEnable(GL_TEXTURE_CUBE_MAP);
   gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
   gl.glMatrixMode(GL_PROJECTION);
@@ -121,6 +173,7 @@ void drawBackground(const GlApi& gl, const Scene& scene, const Ex03Table& ex) {
   gl.glMatrixMode(GL_PROJECTION);
   gl.glLoadMatrixf(glm::value_ptr(scene.camera.projectionMatrix()));
   gl.glMatrixMode(GL_MODELVIEW);
+  return name;
 }
 
 }  // namespace
@@ -132,7 +185,7 @@ Image renderGlPipeline(const GlApi& gl, const Scene& scene, const Implementation
   // Smooth is GL's default; only a flat scene needs the student's glShadeModel.
   if (scene.shade_model == ex01::ShadeModel::Flat) impl.ex01().setShadeModel(ex01::ShadeModel::Flat);
   const Mat4 view = scene.camera.viewMatrix();
-  if (scene.background_cube_map) drawBackground(gl, scene, impl.ex03());
+  const GLuint cube_map = scene.background_cube_map ? drawBackground(gl, scene, impl.ex03()) : 0;
   if (scene.fog) impl.ex04().setFog(*scene.fog);  // after the background: fog is for the objects
   if (scene.lighting) {
     drawLit(gl, withStudentNormals(scene, impl.ex02()), impl, view);
@@ -141,7 +194,9 @@ Image renderGlPipeline(const GlApi& gl, const Scene& scene, const Implementation
       gl.glMatrixMode(GL_MODELVIEW);
       gl.glLoadMatrixf(glm::value_ptr(view * object.transform.matrix()));
       gl.glColor4f(object.color.r, object.color.g, object.color.b, object.color.a);
-      if (object.texture)
+      if (object.texgen != TexGenMode::None)
+        drawGenerated(gl, object, impl.ex03(), view, cube_map);
+      else if (object.texture)
         drawTextured(gl, object, impl.ex03());
       else
         drawObject(gl, impl.ex01(), object);

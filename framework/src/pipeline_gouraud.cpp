@@ -40,8 +40,7 @@ Image renderGouraudPipeline(const GlApi& gl, const Scene& original, const Implem
         colors[v] = !scene.lighting ? vertex_color
                                     : ex.shade({Vec3(eye) / eye.w, normal_matrix * normal, front_facing},
                                                color_material ? ex.colorMaterial(object.material, vertex_color,
-                                                                                 object.color_material.value_or(
-                                                                                     ColorMaterialMode::None))
+                                                                                 colorMaterialOf(object))
                                                               : object.material,
                                                lights, scene.light_model, scene.specular_model);
         if (scene.fog) colors[v] = fogged(impl.ex04(), *scene.fog, Vec3(eye) / eye.w, colors[v]);

@@ -57,6 +57,38 @@ void forEachRowInParallel(int height, const ShadeRow& shade_row) {
 
 namespace {
 
+// Texture coordinates GL would generate per vertex (texgen), from the
+// student's math track: a sphere map's (s, t) replace the mesh's, so the
+// G-buffer interpolates them (and their derivatives, for the level of detail)
+// as GL does; a reflection map's eye-space vectors are kept per vertex and
+// interpolated with the pixel's weights.
+struct GeneratedTexcoords {
+  std::vector<std::vector<Vec3>> reflections;  // per object, per vertex (empty unless a reflection map)
+  Mat3 eye_to_world{1.0f};                     // what the gl pipeline's texture matrix does
+};
+
+GeneratedTexcoords generateTexcoords(Scene& scene, const Mat4& view, const Ex03Table& ex) {
+  GeneratedTexcoords out;
+  out.eye_to_world = glm::transpose(Mat3(view));
+  for (Object& object : scene.objects) {
+    out.reflections.emplace_back();
+    if (object.texgen == TexGenMode::None) continue;
+    const Mat4 modelview = view * object.transform.matrix();
+    const Mat3 normal_matrix = glm::transpose(glm::inverse(Mat3(modelview)));
+    Mesh& mesh = object.mesh;
+    if (object.texgen == TexGenMode::SphereMap) mesh.texcoords.resize(mesh.positions.size());
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+      const Vec4 eye = modelview * Vec4(mesh.positions[v], 1);
+      const Vec3 position = Vec3(eye) / eye.w, normal = glm::normalize(normal_matrix * mesh.normals[v]);
+      if (object.texgen == TexGenMode::SphereMap)
+        mesh.texcoords[v] = ex.sphereMapCoords(position, normal);
+      else
+        out.reflections.back().push_back(ex.reflectionVector(position, normal));
+    }
+  }
+  return out;
+}
+
 // What the G-buffer sample of one object's pixel becomes: lit by shade() or
 // colored as exercise 01 says, then textured by the student's sampler, then
 // fogged by the student's fog functions.
@@ -68,6 +100,8 @@ struct PixelShader {
   const std::vector<std::optional<PreparedTexture>>& textures;
   const std::vector<Mat4>& eye_to_object;
   bool color_material;
+  const GeneratedTexcoords& generated;
+  const std::array<Texture, 6>* faces;  // the background cube map, if the scene has one
 
   Color4 operator()(const GBufferSample& s) const {
     const Color4 color = unfogged(s);
@@ -76,6 +110,7 @@ struct PixelShader {
 
   Color4 unfogged(const GBufferSample& s) const {
     const Object& object = scene.objects[s.object];
+    if (object.texgen == TexGenMode::ReflectionMap) return reflected(s);  // GL_REPLACE: the texel alone
     const auto& texture = textures[s.object];
     Color4 base;
     if (scene.lighting)
@@ -88,8 +123,8 @@ struct PixelShader {
     if (!texture) return base;
     const Ex03Table& ex = impl.ex03();
     Vec2 st = s.uv;
-    if (object.sphere_mapping)
-      st = ex.sphereMapping(glm::normalize(Vec3(eye_to_object[s.object] * Vec4(s.eye_position, 1))));
+    if (object.lat_long_mapping)
+      st = ex.latLongMapping(glm::normalize(Vec3(eye_to_object[s.object] * Vec4(s.eye_position, 1))));
     const Texture& level0 = texture->levels.front();
     const float lambda = ex.levelOfDetail(s.duv_dx, s.duv_dy, level0.width, level0.height);
     const Color4 texel = ex.sampleTexture(texture->levels, texture->sampler, st, lambda);
@@ -103,15 +138,28 @@ struct PixelShader {
     const auto& v = g.triangles[s.object][s.triangle].vertices;
     const auto& c = object.mesh.colors;
     const Color4 color = s.weights[0] * c[v[0]] + s.weights[1] * c[v[1]] + s.weights[2] * c[v[2]];
-    return impl.ex02().colorMaterial(object.material, color, object.color_material.value_or(ColorMaterialMode::None));
+    return impl.ex02().colorMaterial(object.material, color, colorMaterialOf(object));
   }
 
   // A background pixel: the cube map seen along the pixel's view ray, or the clear color.
-  Color4 background(int x, int y, const std::array<Texture, 6>* faces) const {
+  Color4 background(int x, int y) const {
     if (faces == nullptr) return scene.background;
     const float x_ndc = 2.0f * (x + 0.5f) / scene.width - 1.0f, y_ndc = 1.0f - 2.0f * (y + 0.5f) / scene.height;
+    return cubeTexel(backgroundDirection(scene.camera, x_ndc, y_ndc));
+  }
+
+  // A reflection-mapped pixel: the vertices' reflection vectors interpolated as
+  // GL interpolates (s, t, r), turned into the world by the texture matrix.
+  Color4 reflected(const GBufferSample& s) const {
+    const auto& v = g.triangles[s.object][s.triangle].vertices;
+    const auto& r = generated.reflections[s.object];
+    return cubeTexel(generated.eye_to_world * (s.weights[0] * r[v[0]] + s.weights[1] * r[v[1]] + s.weights[2] * r[v[2]]));
+  }
+
+  // The cube map's texel along a world direction, as GL_LINEAR with GL_CLAMP_TO_EDGE samples it.
+  Color4 cubeTexel(const Vec3& direction) const {
     Vec2 st;
-    const CubeFace face = impl.ex03().cubeMapFace(backgroundDirection(scene.camera, x_ndc, y_ndc), st);
+    const CubeFace face = impl.ex03().cubeMapFace(direction, st);
     return impl.ex03().sampleBilinear((*faces)[static_cast<int>(face)], st, WrapMode::ClampToEdge,
                                       WrapMode::ClampToEdge, Color4(0));
   }
@@ -120,8 +168,9 @@ struct PixelShader {
 }  // namespace
 
 Image renderPhongPipeline(const GlApi& gl, const Scene& original, const Implementation& impl) {
-  const Scene scene = original.lighting ? withStudentNormals(original, impl.ex02()) : original;
+  Scene scene = original.lighting ? withStudentNormals(original, impl.ex02()) : original;
   const Mat4 view = scene.camera.viewMatrix();
+  const GeneratedTexcoords generated = generateTexcoords(scene, view, impl.ex03());
   const GBuffer g = rasterizeGBuffer(gl, scene, [&](std::size_t i) {
     const Mat4 modelview = view * scene.objects[i].transform.matrix();
     return scene.lighting ? normalMatrixFor(modelview, impl.ex02()) : glm::transpose(glm::inverse(Mat3(modelview)));
@@ -138,12 +187,13 @@ Image renderPhongPipeline(const GlApi& gl, const Scene& original, const Implemen
     faces.emplace();
     for (int f = 0; f < 6; ++f) (*faces)[f] = textures::toFloat((*scene.background_cube_map)[f]);
   }
-  const PixelShader shader{scene, impl, g, lights, textures, eye_to_object, usesColorMaterial(scene)};
+  const PixelShader shader{scene,         impl, g, lights, textures, eye_to_object, usesColorMaterial(scene),
+                           generated, faces ? &*faces : nullptr};
   Image image(scene.width, scene.height, scene.background);
   forEachRowInParallel(scene.height, [&](int y) {
     for (int x = 0; x < scene.width; ++x) {
       const GBufferSample s = g.sample(x, y);
-      image.set(x, y, s.object < 0 ? shader.background(x, y, faces ? &*faces : nullptr) : shader(s));
+      image.set(x, y, s.object < 0 ? shader.background(x, y) : shader(s));
     }
   });
   return image;

@@ -55,20 +55,43 @@ Object SceneReader::parseObject(const JsonNode& node) const {
          name(node) + " has \"draw\": \"framework\", which draws the object in its one \"color\"; "
                       "remove its per-vertex colors or draw it with \"colored_mesh_3f\"");
   if (auto n = member(node, "texcoords")) parseTexcoords(*n, object);
-  if (object.texture && object.mesh.texcoords.empty() && !object.sphere_mapping)
+  if (object.texture && object.mesh.texcoords.empty() && !object.lat_long_mapping &&
+      object.texgen == TexGenMode::None)
     fail(*member(node, "texture"), name(node) + " has a texture but its mesh (" + object.mesh_description +
                                        ") has no texture coordinates");
+  if (object.texgen != TexGenMode::None) checkObjectTexGen(node, object);
   return object;
 }
 
-// "texcoords": "sphere" (per pixel, the student's sphereMapping) or
+// What GL's texture coordinate generation needs from the object itself (the
+// scene's part is in checkPipelineNeeds).
+void SceneReader::checkObjectTexGen(const JsonNode& node, const Object& object) const {
+  const JsonNode texcoords = *member(node, "texcoords");
+  if (object.mesh.normals.empty())
+    fail(texcoords, name(node) + "'s mesh (" + object.mesh_description +
+                        ") has no normals, and GL generates sphere and reflection maps from the normal");
+  if (object.texgen == TexGenMode::SphereMap && !object.texture)
+    fail(texcoords, "\"sphere_map\" samples the object's \"texture\" (the picture of a mirror ball); "
+                    "add one, e.g. \"texture\": {\"image\": {\"generator\": \"uv_grid\"}}");
+  if (object.texgen == TexGenMode::ReflectionMap && object.texture)
+    fail(*member(node, "texture"), "\"reflection_map\" mirrors the scene's \"background_cube_map\"; "
+                                   "remove the object's \"texture\"");
+  if (object.texture && object.texture->upload)
+    fail(*member(*member(node, "texture"), "upload"),
+         "a texture with generated coordinates is made by the framework; remove \"upload\"");
+}
+
+// "texcoords": "lat_long" (per pixel, the student's latLongMapping),
+// "sphere_map" or "reflection_map" (generated per vertex: glTexGen), or
 // {"scale": [sx, st], "offset": [os, ot]}: st' = st * scale + offset, e.g. to
 // run coordinates from -1 to 2 and show the wrap modes.
 void SceneReader::parseTexcoords(const JsonNode& node, Object& object) const {
   if (node->is_string()) {
-    if (string(node) != "sphere")
-      fail(node, "texcoords must be \"sphere\" or {\"scale\": [sx, st], \"offset\": [os, ot]}");
-    object.sphere_mapping = true;
+    if (string(node) == "sphere")
+      fail(node, "\"texcoords\": \"sphere\" is now \"lat_long\" (the latitude-longitude mapping, EX3.9); "
+                 "\"sphere_map\" is GL_SPHERE_MAP");
+    object.texgen = choice(node, scene_names::kTexcoordSources);
+    object.lat_long_mapping = object.texgen == TexGenMode::None;
     return;
   }
   expectObject(node, "{\"scale\": [3, 3], \"offset\": [-1, -1]}");

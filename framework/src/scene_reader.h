@@ -63,11 +63,13 @@ class SceneReader : public JsonReader {
   std::string parseMesh(const JsonNode& node, Object& object) const;
   void parseVertexColors(const JsonNode& node, Object& object) const;
   void parseTexcoords(const JsonNode& node, Object& object) const;
+  void checkObjectTexGen(const JsonNode& node, const Object& object) const;
   Texture8 parseTextureImage(const JsonNode& node, TextureImageSpec& spec, std::string& description,
                              textures::RowOrder order = textures::RowOrder::Texture2D) const;
   PixelUpload parsePixelUpload(const JsonNode& node, const JsonNode& texture) const;
   void checkPipelineNeeds(const JsonNode& root, const Scene& scene) const;
   void checkColorMaterial(const JsonNode& root, const Scene& scene) const;
+  void checkTexGen(const JsonNode& root, const Scene& scene) const;
 
   mutable std::size_t vertices_ = 0, texels_ = 0;
 };

@@ -242,10 +242,10 @@ Texture8 scaleImage(const Texture8& in, int out_w, int out_h) {
   return result;
 }
 
-Vec2 sphereMapping(const Vec3& p) {
+Vec2 latLongMapping(const Vec3& p) {
   double turn = std::atan2(double(p.y), double(p.x)) / (2 * kPi);
   if (turn < 0) turn += 1;
-  if (mistake("SphereMappingLongitudeReversed") && turn > 0) turn = 1 - turn;  // atan2(x, y): the globe mirrored
+  if (mistake("LatLongLongitudeReversed") && turn > 0) turn = 1 - turn;  // atan2(x, y): the globe mirrored
   float s = static_cast<float>(turn);
   if (s >= 1.0f) s = 0.0f;  // after rounding to float: 1 - 1e-9 becomes 1.0f
   const double z = std::clamp(double(p.z), -1.0, 1.0);
@@ -302,6 +302,25 @@ Texture8 unpackPixels(const PixelRows& p) {
       if (mistake("UnpackReadsBgr") && p.components >= 3) std::swap(texel[0], texel[2]);
     }
   return t;
+}
+
+Vec3 reflectionVector(const Vec3& p, const Vec3& n) {
+  // |p| in double: a position a float's square under- or overflows still has a direction.
+  const double length = std::sqrt(double(p.x) * p.x + double(p.y) * p.y + double(p.z) * p.z);
+  const Vec3 u = mistake("ReflectionEyeNotNormalized") ? p
+                 : length > 0                          ? Vec3(glm::dvec3(p) / length)
+                                                       : Vec3(0);
+  const float two_nu = 2 * glm::dot(n, u);
+  return mistake("ReflectionVectorSignFlipped") ? u + two_nu * n : u - two_nu * n;
+}
+
+Vec2 sphereMapCoords(const Vec3& p, const Vec3& n) {
+  const Vec3 r = reflectionVector(p, n);
+  const float z = mistake("SphereMapWithoutPlusOne") ? r.z : r.z + 1;  // m = 2|r| = 2: an orthographic disk
+  const float m = 2 * std::sqrt(r.x * r.x + r.y * r.y + z * z);
+  if (m == 0) return {0.5f, 0.5f};  // r = (0, 0, -1): every s, t is as good; GL's shader gives the centre
+  const float half = mistake("SphereMapNoHalfOffset") ? 0.0f : 0.5f;
+  return {r.x / m + half, r.y / m + half};
 }
 
 unsigned createTexture(const std::vector<Texture8>& levels, const SamplerState& s) {
@@ -365,6 +384,25 @@ void uploadPixels(const PixelRows& p) {
     glPixelStorei(GL_UNPACK_ALIGNMENT, mistake("UnpackAlignmentAlwaysOne") ? 1 : p.alignment);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, p.width, p.height, 0, p.components == 3 ? GL_RGB : GL_RGBA,
                GL_UNSIGNED_BYTE, p.bytes.data());
+}
+
+void setTexGen(TexGenMode mode) {
+  if (mode == TexGenMode::None) {
+    if (mistake("TexGenNeverDisabled")) return;  // the next object's glTexCoord is ignored
+    for (GLenum coordinate : {GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q})
+      glDisable(coordinate);
+    return;
+  }
+  const GLint gl_mode = mode == TexGenMode::SphereMap ? GL_SPHERE_MAP : GL_REFLECTION_MAP;
+  glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, gl_mode);
+  glEnable(GL_TEXTURE_GEN_S);
+  if (mistake("TexGenOnlyS")) return;  // t stays glTexCoord's, (0, 0) by default: one row of the texture
+  glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, gl_mode);
+  glEnable(GL_TEXTURE_GEN_T);
+  // A sphere map has no r; a reflection map without it looks up (s, t, 0).
+  if (mode == TexGenMode::SphereMap || mistake("ReflectionMapWithoutR")) return;
+  glTexGeni(GL_R, GL_TEXTURE_GEN_MODE, gl_mode);
+  glEnable(GL_TEXTURE_GEN_R);
 }
 
 }  // namespace shadelab::ex03

@@ -12,7 +12,10 @@
 //     computed once, in the same float operations in the same order (bit for bit);
 //   - nearestPowerOfTwo from the bits of n; t of the sphere map through acos;
 //     DECAL as one fused multiply-add; cube-map coordinates by a reciprocal;
-//   - the row stride as the remainder made up, rows unpacked with a moving pointer.
+//   - the row stride as the remainder made up, rows unpacked with a moving pointer;
+//   - the reflection vector by glm::reflect of u scaled by a reciprocal square
+//     root; the sphere map's m as 2 |r + (0, 0, 1)|; glTexGen by a table of
+//     coordinates.
 // Each is equal in real arithmetic (or exactly equal, where GL is exact), so it
 // must score full marks on every scene.
 #include "shadelab/api/ex03_texture.h"
@@ -230,7 +233,7 @@ Texture8 scaleImage(const Texture8& in, int out_w, int out_h) {
   return result;
 }
 
-Vec2 sphereMapping(const Vec3& p) {
+Vec2 latLongMapping(const Vec3& p) {
   double angle = std::atan2(double(p.y), double(p.x));
   if (angle < 0) angle += 2 * kPi;
   float s = static_cast<float>(angle / (2 * kPi));
@@ -266,6 +269,19 @@ CubeFace cubeMapFace(const Vec3& d, Vec2& st) {
   const float inverse = 1.0f / magnitude[axis];
   st = {0.5f * (sc * inverse) + 0.5f, 0.5f * (tc * inverse) + 0.5f};
   return static_cast<CubeFace>(2 * axis + (positive ? 0 : 1));
+}
+
+Vec3 reflectionVector(const Vec3& p, const Vec3& n) {
+  const float length2 = glm::dot(p, p);
+  if (length2 == 0) return Vec3(0);
+  return glm::reflect(p * (1.0f / std::sqrt(length2)), n);  // I - 2 (N . I) N
+}
+
+Vec2 sphereMapCoords(const Vec3& p, const Vec3& n) {
+  const Vec3 r = reflectionVector(p, n);
+  const float half_m = glm::length(r + Vec3(0, 0, 1));
+  if (half_m == 0) return {0.5f, 0.5f};
+  return Vec2(0.5f) + Vec2(r.x, r.y) * (0.5f / half_m);
 }
 
 unsigned createTexture(const std::vector<Texture8>& levels, const SamplerState& s) {
@@ -318,6 +334,21 @@ unsigned createCubeMap(const std::array<Texture8, 6>& faces) {
   for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
     glTexParameteri(GL_TEXTURE_CUBE_MAP, wrap, GL_CLAMP_TO_EDGE);
   return name;
+}
+
+void setTexGen(TexGenMode mode) {
+  static constexpr std::pair<GLenum, GLenum> kCoordinates[] = {
+      {GL_S, GL_TEXTURE_GEN_S}, {GL_T, GL_TEXTURE_GEN_T}, {GL_R, GL_TEXTURE_GEN_R}, {GL_Q, GL_TEXTURE_GEN_Q}};
+  const int generated = mode == TexGenMode::None ? 0 : mode == TexGenMode::SphereMap ? 2 : 3;
+  const GLint gl_mode = mode == TexGenMode::SphereMap ? GL_SPHERE_MAP : GL_REFLECTION_MAP;
+  for (int k = 0; k < 4; ++k) {
+    if (k < generated) {
+      glTexGeni(kCoordinates[k].first, GL_TEXTURE_GEN_MODE, gl_mode);
+      glEnable(kCoordinates[k].second);
+    } else {
+      glDisable(kCoordinates[k].second);
+    }
+  }
 }
 
 // The stride as the remainder made up to the alignment; rows unpacked with a

@@ -397,9 +397,9 @@ TEST(Mistakes, ShininessNotSetFailsOnlySpecularGlScenes) {
   expectFailsExactlyWhere("ShininessNotSet", [](const auto& s) { return litByGl(s) && hasSpecular(s); });
 }
 TEST(Mistakes, NormalAfterVertexFailsOnlyLitGlScenes) { expectFailsExactlyWhere("NormalAfterVertex", litByGl); }
-TEST(Mistakes, SphereMappingLongitudeReversedFailsOnlySphereMappedScenes) {
-  expectFailsExactlyWhere("SphereMappingLongitudeReversed",
-                          [](const auto& s) { return any(s, [](const auto& o) { return o.sphere_mapping; }); });
+TEST(Mistakes, LatLongLongitudeReversedFailsOnlySphereMappedScenes) {
+  expectFailsExactlyWhere("LatLongLongitudeReversed",
+                          [](const auto& s) { return any(s, [](const auto& o) { return o.lat_long_mapping; }); });
 }
 TEST(Mistakes, CubeFaceXSignsSwappedFailsOnlyCubeBackgroundsInCpp) {
   expectFailsExactlyWhere("CubeFaceXSignsSwapped", cubeBackgroundInCpp);
@@ -577,7 +577,7 @@ TEST(Mistakes, LitMeshNormalNotSetFailsOnlyGlLitMeshes) {
 TEST(Mistakes, NearestIndexCastFailsOnlyCppNearestSamplingBelowZero) {
   expectFailsExactlyWhere("NearestIndexCast", [](const shadelab::Scene& s) {
     const bool below_zero = any(s, [](const auto& o) {
-      return o.texture && (o.sphere_mapping || std::any_of(o.mesh.texcoords.begin(), o.mesh.texcoords.end(),
+      return o.texture && (o.lat_long_mapping || std::any_of(o.mesh.texcoords.begin(), o.mesh.texcoords.end(),
                                                            [](const auto& st) { return st.x < 0 || st.y < 0; }));
     });
     return below_zero && samplesInCpp(s, [](const auto& t) {
@@ -594,6 +594,47 @@ TEST(Mistakes, MeshAlwaysTrianglesFailsOnlyGlFloatMeshesOfQuadsOrPolygons) {
   expectFailsExactlyWhere("MeshAlwaysTriangles", [](const shadelab::Scene& s) {
     return unlitGl(s, shadelab::GlDraw::ColoredMesh3f) &&
            any(s, [](const auto& o) { return o.mesh.primitive != shadelab::PrimitiveKind::Triangles; });
+  });
+}
+
+bool generates(const shadelab::Scene& s, shadelab::TexGenMode mode) {
+  return any(s, [&](const auto& o) { return o.texgen == mode; });
+}
+bool generatesAny(const shadelab::Scene& s) {
+  return generates(s, shadelab::TexGenMode::SphereMap) || generates(s, shadelab::TexGenMode::ReflectionMap);
+}
+TEST(Mistakes, ReflectionVectorSignFlippedFailsOnlyCppTexGen) {
+  expectFailsExactlyWhere("ReflectionVectorSignFlipped", [](const auto& s) { return !drawnByGl(s) && generatesAny(s); });
+}
+// A cube map looks up a direction, whatever its length; only the vertices'
+// different lengths change the interpolated one, so reflection maps may fail too.
+TEST(Mistakes, ReflectionEyeNotNormalizedFailsOnlyCppTexGen) {
+  expectFailsExactlyWhere("ReflectionEyeNotNormalized", [](const auto& s) { return !drawnByGl(s) && generatesAny(s); });
+}
+TEST(Mistakes, SphereMapWithoutPlusOneFailsOnlyCppSphereMaps) {
+  expectFailsExactlyWhere("SphereMapWithoutPlusOne",
+                          [](const auto& s) { return !drawnByGl(s) && generates(s, shadelab::TexGenMode::SphereMap); });
+}
+TEST(Mistakes, SphereMapNoHalfOffsetFailsOnlyCppSphereMaps) {
+  expectFailsExactlyWhere("SphereMapNoHalfOffset",
+                          [](const auto& s) { return !drawnByGl(s) && generates(s, shadelab::TexGenMode::SphereMap); });
+}
+TEST(Mistakes, TexGenOnlySFailsOnlyGlTexGen) {
+  expectFailsExactlyWhere("TexGenOnlyS", [](const auto& s) { return drawnByGl(s) && generatesAny(s); });
+}
+TEST(Mistakes, ReflectionMapWithoutRFailsOnlyGlReflectionMaps) {
+  expectFailsExactlyWhere("ReflectionMapWithoutR",
+                          [](const auto& s) { return drawnByGl(s) && generates(s, shadelab::TexGenMode::ReflectionMap); });
+}
+// Generation left on shows only on a textured object drawn after a generated one.
+TEST(Mistakes, TexGenNeverDisabledFailsOnlyGlTexturesAfterTexGen) {
+  expectFailsExactlyWhere("TexGenNeverDisabled", [](const shadelab::Scene& s) {
+    bool generated_before = false;
+    for (const auto& o : s.objects) {
+      if (generated_before && o.texture && o.texgen == shadelab::TexGenMode::None) return drawnByGl(s);
+      generated_before = generated_before || o.texgen != shadelab::TexGenMode::None;
+    }
+    return false;
   });
 }
 

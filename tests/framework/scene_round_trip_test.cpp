@@ -80,7 +80,8 @@ void compareObjects(Differences& d, const std::string& at, const Object& a, cons
   d.field(at + ".draw", a.draw, b.draw);
   d.field(at + ".normals", a.normals, b.normals);
   d.field(at + ".vertex_colors", a.vertex_colors, b.vertex_colors);
-  d.field(at + ".sphere_mapping", a.sphere_mapping, b.sphere_mapping);
+  d.field(at + ".lat_long_mapping", a.lat_long_mapping, b.lat_long_mapping);
+  d.field(at + ".texgen", a.texgen, b.texgen);
   d.field(at + ".texcoord_scale", a.texcoord_scale, b.texcoord_scale);
   d.field(at + ".texcoord_offset", a.texcoord_offset, b.texcoord_offset);
   d.field(at + ".color_material", a.color_material, b.color_material);
@@ -260,7 +261,7 @@ constexpr const char* kEveryKey = R"({
      "color_material": "specular"},
     {"mesh": {"kind": "plane", "nx": 2, "ny": 3}, "texture": {"image": {"generator": "uv_grid", "size": [4, 4]},
                                                               "upload": {"format": "rgba", "alignment": 8}},
-     "texcoords": "sphere"},
+     "texcoords": "lat_long"},
     {"mesh": {"kind": "polygon", "sides": 5}}, {"mesh": {"kind": "cube"}},
     {"draw": "parallelogram", "color": [1, 0, 0]},
     {"mesh": {"kind": "obj", "file": "tri.obj"}},
@@ -312,6 +313,24 @@ TEST_F(SceneRoundTripFiles, TheComparisonSeesEachChangedField) {
   EXPECT_EQ(changed([](Scene& s) { s.fog.reset(); }), "fog");
   EXPECT_EQ(changed([](Scene& s) { s.background_cube_map_images[2].cells = 8; }), "background_cube_map[2].cells");
   EXPECT_EQ(changed([](Scene& s) { s.grading.reset(); }), "grading");
+}
+
+// Generated texture coordinates need an unlit scene, so they are not in kEveryKey.
+TEST_F(SceneRoundTripFiles, GeneratedTexcoordsLoadBackTheSame) {
+  const Scene first = loadScene(write("texgen.json", R"({"pipeline": "gl", "camera": {"projection": "perspective"},
+      "background_cube_map": [{"generator": "uv_grid", "size": [2, 2]}, {"generator": "uv_grid", "size": [2, 2]},
+                              {"generator": "uv_grid", "size": [2, 2]}, {"generator": "uv_grid", "size": [2, 2]},
+                              {"generator": "uv_grid", "size": [2, 2]}, {"generator": "uv_grid", "size": [2, 2]}],
+      "objects": [{"mesh": {"kind": "sphere"}, "texcoords": "reflection_map"},
+                  {"mesh": {"kind": "torus"}, "texcoords": "sphere_map",
+                   "texture": {"image": {"generator": "checkerboard", "size": [8, 8]}}}]})"));
+  ASSERT_EQ(first.objects.at(0).texgen, TexGenMode::ReflectionMap);
+  ASSERT_EQ(first.objects.at(1).texgen, TexGenMode::SphereMap);
+  const Scene second = reloaded(first);
+  EXPECT_EQ(joined(differences(first, second)), "") << sceneText(first, first.file);
+  Scene changed = first;
+  changed.objects[1].texgen = TexGenMode::ReflectionMap;
+  EXPECT_EQ(joined(differences(first, changed)), "objects[1].texgen");
 }
 
 // Saved into another folder, a relative texture path becomes absolute and still loads.

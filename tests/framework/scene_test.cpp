@@ -489,6 +489,41 @@ TEST_F(SceneLoader, ColorMaterialNeedsLightingNoTextureAndAKnownMode) {
               2, 21, {"ambient_and_diffuse"});
 }
 
+TEST_F(SceneLoader, GeneratedTexcoordsNeedWhatTheyAreGeneratedFrom) {
+  const std::string faces = R"("camera": {"projection": "perspective"}, )"
+                            R"("background_cube_map": [{"generator": "uv_grid", "size": [2, 2]}, )"
+                            R"({"generator": "uv_grid", "size": [2, 2]}, {"generator": "uv_grid", "size": [2, 2]}, )"
+                            R"({"generator": "uv_grid", "size": [2, 2]}, {"generator": "uv_grid", "size": [2, 2]}, )"
+                            R"({"generator": "uv_grid", "size": [2, 2]}])";
+  const std::string uv = R"("texture": {"image": {"generator": "uv_grid"}})";
+  const Scene s = load("{" + faces + R"(, "objects": [{"mesh": {"kind": "sphere"}, "texcoords": "reflection_map"},
+                       {"mesh": {"kind": "cube"}, "texcoords": "sphere_map", )" + uv + "}]}");
+  EXPECT_EQ(s.objects[0].texgen, TexGenMode::ReflectionMap);
+  EXPECT_EQ(s.objects[1].texgen, TexGenMode::SphereMap);
+  EXPECT_FALSE(s.objects[1].lat_long_mapping);
+  EXPECT_TRUE(load(R"({"pipeline": "phong", "objects": [{"mesh": {"kind": "sphere"}, "texcoords": "lat_long", )" + uv +
+                   "}]}")
+                  .objects[0]
+                  .lat_long_mapping);
+  expectError("{\"objects\": [{\"mesh\": {\"kind\": \"sphere\"},\n  \"texcoords\": \"sphere\"}]}", 2, 16,
+              {"now \"lat_long\"", "GL_SPHERE_MAP"});
+  expectError("{\"objects\": [{\"mesh\": {\"kind\": \"sphere\"},\n  \"texcoords\": \"spherical\"}]}", 2, 16,
+              {"lat_long", "sphere_map", "reflection_map"});
+  expectError("{\"objects\": [{\"mesh\": {\"kind\": \"sphere\"},\n  \"texcoords\": \"sphere_map\"}]}", 2, 16,
+              {"samples the object's \"texture\""});
+  expectError("{\"objects\": [{\"mesh\": {\"kind\": \"sphere\"},\n  \"texcoords\": \"reflection_map\"}]}", 2, 3,
+              {"background_cube_map"});
+  expectError("{" + faces + ", \"objects\": [{\"mesh\": {\"kind\": \"sphere\"}, " + uv +
+                  ",\n  \"texcoords\": \"reflection_map\"}]}",
+              1, 372, {"remove the object's \"texture\""});
+  expectError("{\"lights\": [{}], \"objects\": [{\"mesh\": {\"kind\": \"sphere\"}, " + uv +
+                  ",\n  \"texcoords\": \"sphere_map\"}]}",
+              2, 3, {"unlit"});
+  expectError("{\"pipeline\": \"gouraud\", \"fog\": {}, " + faces +
+                  ", \"objects\": [{\"mesh\": {\"kind\": \"sphere\"},\n  \"texcoords\": \"reflection_map\"}]}",
+              2, 3, {"gouraud"});
+}
+
 TEST_F(SceneLoader, RejectsBadJsonSyntax) {
   expectError("{\n  \"title\": \"x\",\n  \"size\": [256, 256],\n}\n", 4, 1, {"invalid JSON", "comma"});
   expectError("{\n  \"title\": \"x\"\n  \"size\": [256, 256]\n}\n", 3, 3, {"invalid JSON"});

@@ -14,7 +14,7 @@
 //
 // Excluded, with the reason:
 //  - lit scenes: GL lights per vertex, the phong pipeline per pixel;
-//  - "texcoords": "sphere": the per-pixel mapping has no per-vertex GL twin;
+//  - "texcoords": "lat_long": the per-pixel mapping has no per-vertex GL twin;
 //  - mipmapped scenes whose level of detail is not an integer or half-integer
 //    (llvmpipe's piecewise-linear log2 is low by up to 0.043 there, §3.2):
 //    the scene authors keep those lit or list them in kInexactLod below.
@@ -40,7 +40,7 @@ bool hasMesaTwin(const Scene& s) {
   if (s.lighting || kInexactLod.count(s.name)) return false;
   bool textured = s.background_cube_map.has_value();
   for (const Object& o : s.objects) {
-    if (o.sphere_mapping) return false;
+    if (o.lat_long_mapping) return false;
     textured = textured || o.texture.has_value();
   }
   return textured;

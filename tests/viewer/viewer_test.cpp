@@ -284,7 +284,7 @@ TEST_P(ViewerScreenshot, ItsScenePartEqualsTheGradersRender) {
 
 INSTANTIATE_TEST_SUITE_P(OnePerPipeline, ViewerScreenshot,
                          ::testing::Values("02_lighting/lecture_example_phong", "02_lighting/spot_gl",
-                                           "02_lighting/three_lights_gouraud", "01_color/triangle_smooth_3f", "03_texture/globe_sphere_mapping_phong"),
+                                           "02_lighting/three_lights_gouraud", "01_color/triangle_smooth_3f", "03_texture/globe_lat_long_phong"),
                          [](const ::testing::TestParamInfo<const char*>& param) {
                            std::string name = param.param;
                            std::replace_if(name.begin(), name.end(), [](char c) { return !std::isalnum(c); }, '_');

@@ -31,7 +31,7 @@ namespace shadelab {
   X(glUniformMatrix4fv) X(glUniform1f) X(glGenBuffers) X(glBindBuffer) X(glBufferData)                   \
   X(glDeleteBuffers) X(glGenVertexArrays) X(glBindVertexArray) X(glDeleteVertexArrays)    \
   X(glVertexAttribPointer) X(glEnableVertexAttribArray) X(glDrawArrays)                 \
-  X(glGenTextures) X(glBindTexture) X(glTexParameteri) X(glTexParameterfv)
+  X(glGenTextures) X(glBindTexture) X(glTexParameteri) X(glTexParameterfv) X(glTexImage2D)
 
 struct GlApi {
 #define SHADELAB_GL_MEMBER(name) decltype(&::name) name = nullptr;

@@ -130,13 +130,22 @@ struct Object {
   NormalSource normals = NormalSource::Mesh;
   VertexColors vertex_colors = VertexColors::Uniform;
   std::optional<TextureSpec> texture;
-  bool sphere_mapping = false;  // phong pipeline: (s,t) per pixel from the student's sphereMapping (EX3.9)
+  bool lat_long_mapping = false;  // phong pipeline: (s,t) per pixel from the student's latLongMapping (EX3.9)
+  // "texcoords": "sphere_map" | "reflection_map": GL generates them per vertex
+  // (EX3.19-EX3.21). A sphere map samples the object's texture; a reflection
+  // map mirrors the scene's background cube map.
+  TexGenMode texgen = TexGenMode::None;
   // "texcoords": {"scale", "offset"}, already applied to mesh.texcoords.
   Vec2 texcoord_scale{1, 1}, texcoord_offset{0, 0};
   // "color_material": which material colors follow the vertex colors (lit
   // scenes). In a scene where any object has one, the others count as None.
   std::optional<ColorMaterialMode> color_material;
 };
+
+// The colour material mode an object is drawn with: None where it gives none.
+inline ColorMaterialMode colorMaterialOf(const Object& object) {
+  return object.color_material.value_or(ColorMaterialMode::None);
+}
 
 // A light's "kind" in a scene file: GL has none, only a position's w and a cutoff.
 enum class LightKind { Directional, Point, Spot };

@@ -1,4 +1,4 @@
-// Shared by the unit tests of exercise 03's math track (EX3.1-EX3.11, EX3.16, EX3.17), one
+// Shared by the unit tests of exercise 03's math track (EX3.1-EX3.11, EX3.16, EX3.17, EX3.19, EX3.20), one
 // file per function in this folder, built into one program, ex03_unit_tests.
 // They run against the module named by SHADELAB_IMPL (a path), by default
 // SHADELAB_UNIT_IMPL (the solutions, or the exercises in a student kit). Every

@@ -71,10 +71,11 @@ int nearestPowerOfTwo(int n);
 //        wrap-around, truncation back to 8 bits).
 Texture8 scaleImage(const Texture8& image, int out_width, int out_height);
 
-// EX3.9  Texture coordinates of a point p on the unit sphere, matching the
-//        framework's UV sphere (poles on the z axis):
+// EX3.9  The latitude-longitude (equirectangular) mapping: texture coordinates
+//        of a point p on the unit sphere, matching the framework's UV sphere
+//        (poles on the z axis). Not GL_SPHERE_MAP, which is EX3.20:
 //        s = atan2(y, x) / (2 pi), moved into [0, 1); t = 0.5 + asin(z) / pi.
-Vec2 sphereMapping(const Vec3& p);
+Vec2 latLongMapping(const Vec3& p);
 
 // EX3.10 The texture environment: the fragment color f (lit or glColor) and the
 //        texel c combined as glTexEnv's mode does for an RGBA texture:
@@ -102,6 +103,19 @@ int unpackRowStride(int width, int components, int alignment);
 //        an RGB pixel gets alpha 255 (GL completes a missing alpha with 1).
 //        Returns width x height RGBA texels, row 0 first.
 Texture8 unpackPixels(const PixelRows& pixels);
+
+// EX3.19 GL_REFLECTION_MAP's texture coordinates (GL 2.1 §2.11.4): the eye-space
+//        direction r = u - 2 (n . u) n in which the surface at eye-space position
+//        p, with unit eye-space normal n, mirrors the eye (at the origin); u is p
+//        normalized, or (0, 0, 0) where p is the eye itself.
+Vec3 reflectionVector(const Vec3& eye_position, const Vec3& eye_normal);
+
+// EX3.20 GL_SPHERE_MAP's (s, t) for the same vertex: with r from EX3.19 and
+//        m = 2 sqrt(rx^2 + ry^2 + (rz + 1)^2), s = rx / m + 1/2, t = ry / m + 1/2;
+//        where m = 0 (r = (0, 0, -1): straight back at the eye) s = t = 1/2. The
+//        sphere map is the picture of a mirror ball seen from far along -z:
+//        every direction lands in the disk of radius 1/2 around (1/2, 1/2).
+Vec2 sphereMapCoords(const Vec3& eye_position, const Vec3& eye_normal);
 
 // ---- GL track -------------------------------------------------------------------
 
@@ -133,6 +147,15 @@ unsigned createCubeMap(const std::array<Texture8, 6>& faces);
 //        shears.
 void uploadPixels(const PixelRows& pixels);
 
+// EX3.21 Texture coordinate generation (glTexGen) for `mode`:
+//        SphereMap:     GL_TEXTURE_GEN_MODE GL_SPHERE_MAP for s and t, and enable
+//                       GL_TEXTURE_GEN_S and GL_TEXTURE_GEN_T;
+//        ReflectionMap: GL_REFLECTION_MAP for s, t and r, and enable the three;
+//        None:          disable GL_TEXTURE_GEN_S, _T, _R and _Q.
+//        Enabled, GL computes each vertex's texture coordinates itself and
+//        ignores glTexCoord.
+void setTexGen(TexGenMode mode);
+
 }  // namespace shadelab::ex03
 
 // ---- The list of this exercise's functions (framework use) ------------------
@@ -147,13 +170,16 @@ void uploadPixels(const PixelRows& pixels);
   X(EX3_6, sampleTexture, Math)          \
   X(EX3_7, nearestPowerOfTwo, Math)      \
   X(EX3_8, scaleImage, Math)             \
-  X(EX3_9, sphereMapping, Math)          \
+  X(EX3_9, latLongMapping, Math)         \
   X(EX3_10, textureEnvironment, Math)    \
   X(EX3_11, cubeMapFace, Math)           \
   X(EX3_12, createTexture, Gl)           \
   X(EX3_13, setTextureEnvironment, Gl)   \
   X(EX3_14, drawTexturedMesh, Gl)        \
-  X(EX3_15, createCubeMap, Gl)          \
+  X(EX3_15, createCubeMap, Gl)           \
   X(EX3_16, unpackRowStride, Math)       \
   X(EX3_17, unpackPixels, Math)          \
-  X(EX3_18, uploadPixels, Gl)
+  X(EX3_18, uploadPixels, Gl)            \
+  X(EX3_19, reflectionVector, Math)      \
+  X(EX3_20, sphereMapCoords, Math)       \
+  X(EX3_21, setTexGen, Gl)

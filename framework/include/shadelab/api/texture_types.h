@@ -55,6 +55,10 @@ struct Texture {
   const Color4& texel(int i, int j) const { return texels[static_cast<std::size_t>(j) * width + i]; }
 };
 
+// Texture coordinates GL generates per vertex (glTexGen's GL_TEXTURE_GEN_MODE)
+// instead of taking them from glTexCoord: none, GL_SPHERE_MAP or GL_REFLECTION_MAP.
+enum class TexGenMode { None, SphereMap, ReflectionMap };
+
 // GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, in GL's order.
 enum class CubeFace { PositiveX, NegativeX, PositiveY, NegativeY, PositiveZ, NegativeZ };
 
