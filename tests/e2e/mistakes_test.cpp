@@ -397,7 +397,7 @@ TEST(Mistakes, ShininessNotSetFailsOnlySpecularGlScenes) {
   expectFailsExactlyWhere("ShininessNotSet", [](const auto& s) { return litByGl(s) && hasSpecular(s); });
 }
 TEST(Mistakes, NormalAfterVertexFailsOnlyLitGlScenes) { expectFailsExactlyWhere("NormalAfterVertex", litByGl); }
-TEST(Mistakes, LatLongLongitudeReversedFailsOnlySphereMappedScenes) {
+TEST(Mistakes, LatLongLongitudeReversedFailsOnlyLatLongScenes) {
   expectFailsExactlyWhere("LatLongLongitudeReversed",
                           [](const auto& s) { return any(s, [](const auto& o) { return o.lat_long_mapping; }); });
 }
