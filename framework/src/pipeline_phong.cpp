@@ -159,8 +159,11 @@ struct PixelShader {
   // The cube map's texel along a world direction, as GL_LINEAR with GL_CLAMP_TO_EDGE samples it.
   Color4 cubeTexel(const Vec3& direction) const {
     Vec2 st;
-    const CubeFace face = impl.ex03().cubeMapFace(direction, st);
-    return impl.ex03().sampleBilinear((*faces)[static_cast<int>(face)], st, WrapMode::ClampToEdge,
+    const int face = static_cast<int>(impl.ex03().cubeMapFace(direction, st));
+    if (face < 0 || face > 5)
+      throw StudentError("EX3.11 cubeMapFace", "returned face " + std::to_string(face) +
+                                                   ", which is no CubeFace; expected 0..5 (PositiveX..NegativeZ)");
+    return impl.ex03().sampleBilinear((*faces)[face], st, WrapMode::ClampToEdge,
                                       WrapMode::ClampToEdge, Color4(0));
   }
 };
@@ -187,7 +190,7 @@ Image renderPhongPipeline(const GlApi& gl, const Scene& original, const Implemen
     faces.emplace();
     for (int f = 0; f < 6; ++f) (*faces)[f] = textures::toFloat((*scene.background_cube_map)[f]);
   }
-  const PixelShader shader{scene,         impl, g, lights, textures, eye_to_object, usesColorMaterial(scene),
+  const PixelShader shader{scene,     impl,      g, lights, textures, eye_to_object, usesColorMaterial(scene),
                            generated, faces ? &*faces : nullptr};
   Image image(scene.width, scene.height, scene.background);
   forEachRowInParallel(scene.height, [&](int y) {
