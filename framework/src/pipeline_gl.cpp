@@ -37,8 +37,8 @@ GLint glWrap(WrapMode w) {
   return GL_REPEAT;
 }
 
-// A 2D texture the framework creates and binds, with the sampler state of `spec`
-// (one level until the caller uploads more).
+// A 2D texture the framework creates and binds, with `sampler`'s state and
+// room for `levels` levels, which the caller uploads.
 void bindFrameworkTexture(const GlApi& gl, const SamplerState& sampler, int levels) {
   GLuint name = 0;
   gl.glGenTextures(1, &name);

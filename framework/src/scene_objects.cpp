@@ -64,7 +64,7 @@ Object SceneReader::parseObject(const JsonNode& node) const {
 }
 
 // What GL's texture coordinate generation needs from the object itself (the
-// scene's part is in checkPipelineNeeds).
+// scene's part is in SceneReader::checkTexGen, scene_reader.cpp).
 void SceneReader::checkObjectTexGen(const JsonNode& node, const Object& object) const {
   const JsonNode texcoords = *member(node, "texcoords");
   if (object.mesh.normals.empty())
