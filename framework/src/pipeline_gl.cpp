@@ -77,7 +77,7 @@ void drawUploaded(const GlApi& gl, const Object& object, const Ex03Table& ex) {
 // the cube map) alone. GL_NORMALIZE: GL generates from the transformed normal
 // as it is, the math track from a unit one.
 void drawGenerated(const GlApi& gl, const Object& object, const Ex03Table& ex, const Mat4& view, GLuint cube_map) {
-  const bool reflection = object.texgen == TexGenMode::ReflectionMap;
+  const bool reflection = texGen(object) == TexGenMode::ReflectionMap;
   const GLenum target = reflection ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D;
   if (reflection) {
     gl.glBindTexture(GL_TEXTURE_CUBE_MAP, cube_map);
@@ -100,7 +100,7 @@ void drawGenerated(const GlApi& gl, const Object& object, const Ex03Table& ex, c
   gl.glEnable(target);
   gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, glEnv(reflection ? EnvMode::Replace : object.texture->env));
   gl.glEnable(GL_NORMALIZE);
-  ex.setTexGen(object.texgen);
+  ex.setTexGen(texGen(object));
   submitMesh(gl, object.mesh, {.normals = true});
   ex.setTexGen(TexGenMode::None);  // the objects after this one take their coordinates from glTexCoord again
   gl.glDisable(GL_NORMALIZE);
@@ -194,7 +194,7 @@ Image renderGlPipeline(const GlApi& gl, const Scene& scene, const Implementation
       gl.glMatrixMode(GL_MODELVIEW);
       gl.glLoadMatrixf(glm::value_ptr(view * object.transform.matrix()));
       gl.glColor4f(object.color.r, object.color.g, object.color.b, object.color.a);
-      if (object.texgen != TexGenMode::None)
+      if (texGen(object) != TexGenMode::None)
         drawGenerated(gl, object, impl.ex03(), view, cube_map);
       else if (object.texture)
         drawTextured(gl, object, impl.ex03());

@@ -72,15 +72,15 @@ GeneratedTexcoords generateTexcoords(Scene& scene, const Mat4& view, const Ex03T
   out.eye_to_world = glm::transpose(Mat3(view));
   for (Object& object : scene.objects) {
     out.reflections.emplace_back();
-    if (object.texgen == TexGenMode::None) continue;
+    if (texGen(object) == TexGenMode::None) continue;
     const Mat4 modelview = view * object.transform.matrix();
     const Mat3 normal_matrix = glm::transpose(glm::inverse(Mat3(modelview)));
     Mesh& mesh = object.mesh;
-    if (object.texgen == TexGenMode::SphereMap) mesh.texcoords.resize(mesh.positions.size());
+    if (texGen(object) == TexGenMode::SphereMap) mesh.texcoords.resize(mesh.positions.size());
     for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
       const Vec4 eye = modelview * Vec4(mesh.positions[v], 1);
       const Vec3 position = Vec3(eye) / eye.w, normal = glm::normalize(normal_matrix * mesh.normals[v]);
-      if (object.texgen == TexGenMode::SphereMap)
+      if (texGen(object) == TexGenMode::SphereMap)
         mesh.texcoords[v] = ex.sphereMapCoords(position, normal);
       else
         out.reflections.back().push_back(ex.reflectionVector(position, normal));
@@ -110,7 +110,7 @@ struct PixelShader {
 
   Color4 unfogged(const GBufferSample& s) const {
     const Object& object = scene.objects[s.object];
-    if (object.texgen == TexGenMode::ReflectionMap) return reflected(s);  // GL_REPLACE: the texel alone
+    if (texGen(object) == TexGenMode::ReflectionMap) return reflected(s);  // GL_REPLACE: the texel alone
     const auto& texture = textures[s.object];
     Color4 base;
     if (scene.lighting)
@@ -123,7 +123,7 @@ struct PixelShader {
     if (!texture) return base;
     const Ex03Table& ex = impl.ex03();
     Vec2 st = s.uv;
-    if (object.lat_long_mapping)
+    if (object.texcoords_from == TexcoordSource::LatLong)
       st = ex.latLongMapping(glm::normalize(Vec3(eye_to_object[s.object] * Vec4(s.eye_position, 1))));
     const Texture& level0 = texture->levels.front();
     const float lambda = ex.levelOfDetail(s.duv_dx, s.duv_dy, level0.width, level0.height);

@@ -55,11 +55,10 @@ Object SceneReader::parseObject(const JsonNode& node) const {
          name(node) + " has \"draw\": \"framework\", which draws the object in its one \"color\"; "
                       "remove its per-vertex colors or draw it with \"colored_mesh_3f\"");
   if (auto n = member(node, "texcoords")) parseTexcoords(*n, object);
-  if (object.texture && object.mesh.texcoords.empty() && !object.lat_long_mapping &&
-      object.texgen == TexGenMode::None)
+  if (object.texture && object.mesh.texcoords.empty() && object.texcoords_from == TexcoordSource::Mesh)
     fail(*member(node, "texture"), name(node) + " has a texture but its mesh (" + object.mesh_description +
                                        ") has no texture coordinates");
-  if (object.texgen != TexGenMode::None) checkObjectTexGen(node, object);
+  if (texGen(object) != TexGenMode::None) checkObjectTexGen(node, object);
   return object;
 }
 
@@ -70,10 +69,10 @@ void SceneReader::checkObjectTexGen(const JsonNode& node, const Object& object) 
   if (object.mesh.normals.empty())
     fail(texcoords, name(node) + "'s mesh (" + object.mesh_description +
                         ") has no normals, and GL generates sphere and reflection maps from the normal");
-  if (object.texgen == TexGenMode::SphereMap && !object.texture)
+  if (texGen(object) == TexGenMode::SphereMap && !object.texture)
     fail(texcoords, "\"sphere_map\" samples the object's \"texture\" (the picture of a mirror ball); "
                     "add one, e.g. \"texture\": {\"image\": {\"generator\": \"uv_grid\"}}");
-  if (object.texgen == TexGenMode::ReflectionMap && object.texture)
+  if (texGen(object) == TexGenMode::ReflectionMap && object.texture)
     fail(*member(node, "texture"), "\"reflection_map\" mirrors the scene's \"background_cube_map\"; "
                                    "remove the object's \"texture\"");
   if (object.texture && object.texture->upload)
@@ -90,8 +89,7 @@ void SceneReader::parseTexcoords(const JsonNode& node, Object& object) const {
     if (string(node) == "sphere")
       fail(node, "\"texcoords\": \"sphere\" is now \"lat_long\" (the latitude-longitude mapping, EX3.9); "
                  "\"sphere_map\" is GL_SPHERE_MAP");
-    object.texgen = choice(node, scene_names::kTexcoordSources);
-    object.lat_long_mapping = object.texgen == TexGenMode::None;
+    object.texcoords_from = choice(node, scene_names::kTexcoordSources);
     return;
   }
   expectObject(node, "{\"scale\": [3, 3], \"offset\": [-1, -1]}");

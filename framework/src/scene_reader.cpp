@@ -175,7 +175,7 @@ void SceneReader::checkPipelineNeeds(const JsonNode& root, const Scene& scene) c
     if (o.texture && scene.pipeline == Pipeline::Gouraud)
       fail(*member(object, "texture"), "textures are sampled by GL (\"gl\") or by your sampler per pixel "
                                        "(\"phong\"); the gouraud pipeline has no texturing");
-    if (o.lat_long_mapping && scene.pipeline != Pipeline::Phong)
+    if (o.texcoords_from == TexcoordSource::LatLong && scene.pipeline != Pipeline::Phong)
       fail(*member(object, "texcoords"), "\"texcoords\": \"lat_long\" maps every pixel with your latLongMapping, "
                                          "so it needs \"pipeline\": \"phong\"");
   }
@@ -187,13 +187,13 @@ void SceneReader::checkPipelineNeeds(const JsonNode& root, const Scene& scene) c
 void SceneReader::checkTexGen(const JsonNode& root, const Scene& scene) const {
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const Object& o = scene.objects[i];
-    if (o.texgen == TexGenMode::None) continue;
+    if (texGen(o) == TexGenMode::None) continue;
     const JsonNode key = *member(element(*member(root, "objects"), i), "texcoords");
     if (scene.pipeline == Pipeline::Gouraud)
       failAtKey(key, key.path + " is texturing, which the gouraud pipeline has none of; use \"gl\" or \"phong\"");
     if (scene.lighting)
       failAtKey(key, key.path + " is for unlit scenes here: remove the scene's \"lights\" or the key");
-    if (o.texgen == TexGenMode::ReflectionMap && !scene.background_cube_map)
+    if (texGen(o) == TexGenMode::ReflectionMap && !scene.background_cube_map)
       failAtKey(key, key.path + " mirrors the scene's surroundings: give the scene a \"background_cube_map\"");
   }
 }

@@ -197,8 +197,8 @@ Json object(const Object& o, const Paths& paths) {
   unlessDefault(out, "normals", o.normals, fallback.normals, [](NormalSource n) { return name(names::kNormals, n); });
   if (o.color_material) out["color_material"] = name(names::kColorMaterialModes, *o.color_material);
   if (o.texture) out["texture"] = texture(*o.texture, paths);
-  if (o.lat_long_mapping || o.texgen != TexGenMode::None) {
-    out["texcoords"] = name(names::kTexcoordSources, o.texgen);
+  if (o.texcoords_from != TexcoordSource::Mesh) {
+    out["texcoords"] = name(names::kTexcoordSources, o.texcoords_from);
   } else if (o.texcoord_scale != fallback.texcoord_scale || o.texcoord_offset != fallback.texcoord_offset) {
     out["texcoords"] = {{"scale", vec2(o.texcoord_scale)}, {"offset", vec2(o.texcoord_offset)}};
   }

@@ -399,7 +399,7 @@ TEST(Mistakes, ShininessNotSetFailsOnlySpecularGlScenes) {
 TEST(Mistakes, NormalAfterVertexFailsOnlyLitGlScenes) { expectFailsExactlyWhere("NormalAfterVertex", litByGl); }
 TEST(Mistakes, LatLongLongitudeReversedFailsOnlyLatLongScenes) {
   expectFailsExactlyWhere("LatLongLongitudeReversed",
-                          [](const auto& s) { return any(s, [](const auto& o) { return o.lat_long_mapping; }); });
+                          [](const auto& s) { return any(s, [](const auto& o) { return o.texcoords_from == shadelab::TexcoordSource::LatLong; }); });
 }
 TEST(Mistakes, CubeFaceXSignsSwappedFailsOnlyCubeBackgroundsInCpp) {
   expectFailsExactlyWhere("CubeFaceXSignsSwapped", cubeBackgroundInCpp);
@@ -577,7 +577,7 @@ TEST(Mistakes, LitMeshNormalNotSetFailsOnlyGlLitMeshes) {
 TEST(Mistakes, NearestIndexCastFailsOnlyCppNearestSamplingBelowZero) {
   expectFailsExactlyWhere("NearestIndexCast", [](const shadelab::Scene& s) {
     const bool below_zero = any(s, [](const auto& o) {
-      return o.texture && (o.lat_long_mapping || std::any_of(o.mesh.texcoords.begin(), o.mesh.texcoords.end(),
+      return o.texture && (o.texcoords_from == shadelab::TexcoordSource::LatLong || std::any_of(o.mesh.texcoords.begin(), o.mesh.texcoords.end(),
                                                            [](const auto& st) { return st.x < 0 || st.y < 0; }));
     });
     return below_zero && samplesInCpp(s, [](const auto& t) {
@@ -598,7 +598,7 @@ TEST(Mistakes, MeshAlwaysTrianglesFailsOnlyGlFloatMeshesOfQuadsOrPolygons) {
 }
 
 bool generates(const shadelab::Scene& s, shadelab::TexGenMode mode) {
-  return any(s, [&](const auto& o) { return o.texgen == mode; });
+  return any(s, [&](const auto& o) { return texGen(o) == mode; });
 }
 bool generatesAny(const shadelab::Scene& s) {
   return generates(s, shadelab::TexGenMode::SphereMap) || generates(s, shadelab::TexGenMode::ReflectionMap);
@@ -631,8 +631,8 @@ TEST(Mistakes, TexGenNeverDisabledFailsOnlyGlTexturesAfterTexGen) {
   expectFailsExactlyWhere("TexGenNeverDisabled", [](const shadelab::Scene& s) {
     bool generated_before = false;
     for (const auto& o : s.objects) {
-      if (generated_before && o.texture && o.texgen == shadelab::TexGenMode::None) return drawnByGl(s);
-      generated_before = generated_before || o.texgen != shadelab::TexGenMode::None;
+      if (generated_before && o.texture && texGen(o) == shadelab::TexGenMode::None) return drawnByGl(s);
+      generated_before = generated_before || texGen(o) != shadelab::TexGenMode::None;
     }
     return false;
   });

@@ -80,8 +80,7 @@ void compareObjects(Differences& d, const std::string& at, const Object& a, cons
   d.field(at + ".draw", a.draw, b.draw);
   d.field(at + ".normals", a.normals, b.normals);
   d.field(at + ".vertex_colors", a.vertex_colors, b.vertex_colors);
-  d.field(at + ".lat_long_mapping", a.lat_long_mapping, b.lat_long_mapping);
-  d.field(at + ".texgen", a.texgen, b.texgen);
+  d.field(at + ".texcoords_from", a.texcoords_from, b.texcoords_from);
   d.field(at + ".texcoord_scale", a.texcoord_scale, b.texcoord_scale);
   d.field(at + ".texcoord_offset", a.texcoord_offset, b.texcoord_offset);
   d.field(at + ".color_material", a.color_material, b.color_material);
@@ -324,13 +323,13 @@ TEST_F(SceneRoundTripFiles, GeneratedTexcoordsLoadBackTheSame) {
       "objects": [{"mesh": {"kind": "sphere"}, "texcoords": "reflection_map"},
                   {"mesh": {"kind": "torus"}, "texcoords": "sphere_map",
                    "texture": {"image": {"generator": "checkerboard", "size": [8, 8]}}}]})"));
-  ASSERT_EQ(first.objects.at(0).texgen, TexGenMode::ReflectionMap);
-  ASSERT_EQ(first.objects.at(1).texgen, TexGenMode::SphereMap);
+  ASSERT_EQ(first.objects.at(0).texcoords_from, TexcoordSource::ReflectionMap);
+  ASSERT_EQ(first.objects.at(1).texcoords_from, TexcoordSource::SphereMap);
   const Scene second = reloaded(first);
   EXPECT_EQ(joined(differences(first, second)), "") << sceneText(first, first.file);
   Scene changed = first;
-  changed.objects[1].texgen = TexGenMode::ReflectionMap;
-  EXPECT_EQ(joined(differences(first, changed)), "objects[1].texgen");
+  changed.objects[1].texcoords_from = TexcoordSource::ReflectionMap;
+  EXPECT_EQ(joined(differences(first, changed)), "objects[1].texcoords_from");
 }
 
 // Saved into another folder, a relative texture path becomes absolute and still loads.

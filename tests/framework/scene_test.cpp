@@ -498,13 +498,14 @@ TEST_F(SceneLoader, GeneratedTexcoordsNeedWhatTheyAreGeneratedFrom) {
   const std::string uv = R"("texture": {"image": {"generator": "uv_grid"}})";
   const Scene s = load("{" + faces + R"(, "objects": [{"mesh": {"kind": "sphere"}, "texcoords": "reflection_map"},
                        {"mesh": {"kind": "cube"}, "texcoords": "sphere_map", )" + uv + "}]}");
-  EXPECT_EQ(s.objects[0].texgen, TexGenMode::ReflectionMap);
-  EXPECT_EQ(s.objects[1].texgen, TexGenMode::SphereMap);
-  EXPECT_FALSE(s.objects[1].lat_long_mapping);
-  EXPECT_TRUE(load(R"({"pipeline": "phong", "objects": [{"mesh": {"kind": "sphere"}, "texcoords": "lat_long", )" + uv +
-                   "}]}")
-                  .objects[0]
-                  .lat_long_mapping);
+  EXPECT_EQ(s.objects[0].texcoords_from, TexcoordSource::ReflectionMap);
+  EXPECT_EQ(texGen(s.objects[0]), TexGenMode::ReflectionMap);
+  EXPECT_EQ(texGen(s.objects[1]), TexGenMode::SphereMap);
+  EXPECT_EQ(s.objects[1].texcoords_from, TexcoordSource::SphereMap);
+  const Scene lat_long =
+      load(R"({"pipeline": "phong", "objects": [{"mesh": {"kind": "sphere"}, "texcoords": "lat_long", )" + uv + "}]}");
+  EXPECT_EQ(lat_long.objects[0].texcoords_from, TexcoordSource::LatLong);
+  EXPECT_EQ(texGen(lat_long.objects[0]), TexGenMode::None);
   expectError("{\"objects\": [{\"mesh\": {\"kind\": \"sphere\"},\n  \"texcoords\": \"sphere\"}]}", 2, 16,
               {"now \"lat_long\"", "GL_SPHERE_MAP"});
   expectError("{\"objects\": [{\"mesh\": {\"kind\": \"sphere\"},\n  \"texcoords\": \"spherical\"}]}", 2, 16,

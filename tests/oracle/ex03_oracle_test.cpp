@@ -40,7 +40,7 @@ bool hasMesaTwin(const Scene& s) {
   if (s.lighting || kInexactLod.count(s.name)) return false;
   bool textured = s.background_cube_map.has_value();
   for (const Object& o : s.objects) {
-    if (o.lat_long_mapping) return false;
+    if (o.texcoords_from == TexcoordSource::LatLong) return false;
     textured = textured || o.texture.has_value();
   }
   return textured;

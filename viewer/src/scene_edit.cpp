@@ -185,8 +185,8 @@ void edit(Json& doc, const Scene& scene, const std::string& key, const Value& v)
 const char* toString(Pipeline pipeline) { return scene_names::nameOf(scene_names::kPipelines, pipeline).data(); }
 
 std::vector<Pipeline> allowedPipelines(const Scene& scene) {
-  const bool textured = std::any_of(scene.objects.begin(), scene.objects.end(), [](const Object& o) { return o.texture.has_value() || o.texgen != TexGenMode::None; });
-  const bool sphere = std::any_of(scene.objects.begin(), scene.objects.end(), [](const Object& o) { return o.lat_long_mapping; });
+  const bool textured = std::any_of(scene.objects.begin(), scene.objects.end(), [](const Object& o) { return o.texture.has_value() || texGen(o) != TexGenMode::None; });
+  const bool sphere = std::any_of(scene.objects.begin(), scene.objects.end(), [](const Object& o) { return o.texcoords_from == TexcoordSource::LatLong; });
   std::vector<Pipeline> out;
   if (!sphere) out.push_back(Pipeline::Gl);
   if (!sphere && !textured && scene.lighting) out.push_back(Pipeline::Gouraud);

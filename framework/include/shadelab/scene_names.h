@@ -63,9 +63,10 @@ inline constexpr EnumName<WrapMode> kWrapModes[] = {{"repeat", WrapMode::Repeat}
 inline constexpr EnumName<EnvMode> kEnvModes[] = {
     {"modulate", EnvMode::Modulate}, {"replace", EnvMode::Replace}, {"decal", EnvMode::Decal}};
 // "texcoords" as a string: where an object's texture coordinates come from
-// when not from its mesh (None stands for "lat_long", computed per pixel).
-inline constexpr EnumName<TexGenMode> kTexcoordSources[] = {
-    {"lat_long", TexGenMode::None}, {"sphere_map", TexGenMode::SphereMap}, {"reflection_map", TexGenMode::ReflectionMap}};
+// when not from its mesh.
+inline constexpr EnumName<TexcoordSource> kTexcoordSources[] = {{"lat_long", TexcoordSource::LatLong},
+                                                                 {"sphere_map", TexcoordSource::SphereMap},
+                                                                 {"reflection_map", TexcoordSource::ReflectionMap}};
 
 // The name of `value` in `table` ("" if it has none, which a complete table never gives).
 template <class E, std::size_t N>
