@@ -1,4 +1,10 @@
 cmake_minimum_required(VERSION 3.25)
+# RelWithDebInfo with -g1: line tables and function names (a backtrace names the
+# file and line) without variable descriptions, which -O2 mostly optimizes out
+# anyway. Full -g made every compile about a third slower, and a batch grade
+# waits on the compiler (docs/performance.md); `cmake --preset debug` is the
+# build to step through with gdb.
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO_INIT "-O2 -g1 -DNDEBUG")
 project(shadelab VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)

@@ -25,6 +25,7 @@ add_library(shadelab_framework STATIC
   src/pipeline_gouraud.cpp
   src/mesh_submit.cpp
   src/lighting_setup.cpp
+  src/framework_lighting.cpp
   src/texture_setup.cpp
   src/render.cpp
   src/implementation.cpp

@@ -10,6 +10,7 @@ add_library(shadelab_grader STATIC
   # compare/: scoring one image against its reference (and perceptually), per-term variants
   src/compare/compare.cpp
   src/compare/colour_difference.cpp
+  src/compare/perceptual_compare.cpp
   src/compare/terms.cpp
   # sweep/: error against render time over the parameters that trade one for the other
   src/sweep/parameters.cpp
@@ -31,6 +32,7 @@ add_library(shadelab_grader STATIC
   src/grading/tolerance.cpp
   src/grading/unit_tests.cpp
   src/grading/timing.cpp
+  src/grading/look_hints.cpp
   # report/: the verdict as a table, results.json, JUnit, Gradescope, HTML
   src/report/report.cpp
   src/report/junit_report.cpp

@@ -74,6 +74,7 @@ shadelab_add_unit_test(ex02_unit_tests
   exercises/ex02_lighting/smooth_normals_test.cpp
   exercises/ex02_lighting/normal_matrix_test.cpp
   exercises/ex02_lighting/color_material_test.cpp
+  exercises/ex02_lighting/look_material_test.cpp
   exercises/ex02_lighting/gl_track_test.cpp)
 shadelab_add_unit_test(ex03_unit_tests
   exercises/ex03_texture/wrap_index_test.cpp
@@ -114,6 +115,7 @@ shadelab_add_test(cli_tests
   e2e/needs_test.cpp
   e2e/terms_test.cpp
   e2e/variants_test.cpp
+  e2e/looks_test.cpp
   LABELS e2e
   TIMEOUT 300
   LIBS shadelab::framework)
@@ -161,7 +163,12 @@ if(TARGET shadelab_solutions)
     "${PROJECT_SOURCE_DIR}/solutions/01_color/color.cpp"
     "${PROJECT_SOURCE_DIR}/solutions/02_lighting/lighting.cpp"
     "${PROJECT_SOURCE_DIR}/solutions/03_texture/texture.cpp")
-  add_dependencies(cli_tests shade_only specular_overflow variant_lighting
+  # The materials practical answered with the wrong kind of material (e2e/looks_test.cpp).
+  shadelab_add_implementation(looks_swapped "${_test_modules}/looks_swapped.cpp"
+    "${PROJECT_SOURCE_DIR}/exercises/01_color/color.cpp"
+    "${PROJECT_SOURCE_DIR}/exercises/03_texture/texture.cpp"
+    "${PROJECT_SOURCE_DIR}/exercises/04_fog/fog.cpp")
+  add_dependencies(cli_tests shade_only specular_overflow looks_swapped variant_lighting
     variant_double variant_fma variant_vectors variant_color variant_texture variant_fog)
 endif()
 add_dependencies(cli_tests shadelab hostile_color hostile_units)

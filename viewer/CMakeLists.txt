@@ -11,6 +11,7 @@ shadelab_require_package(IMGUI_FOUND "Dear ImGui (pkg-config imgui)" "libimgui-d
 # state model (what is shown and why) and the scripted mode.
 add_library(shadelab_viewer_core STATIC
   src/scene_edit.cpp
+  src/look_source.cpp
   src/view_images.cpp
   src/module_builder.cpp
   src/viewer_state.cpp

@@ -136,4 +136,21 @@ void setColorMaterial(ColorMaterialMode mode) {
   throw NotImplemented("EX2.17 setColorMaterial");
 }
 
+Material lookMaterial(MaterialLook look) {
+  // TODO(EX2.18): the lecture's TP3. For each look, replace its `break` with
+  // `return m;` after setting m's ambient, diffuse, specular and shininess.
+  // Look at the target first: build/shadelab render shows yours, the report
+  // (and shadelab-view) show both.
+  Material m;
+  switch (look) {
+    case MaterialLook::Gold: break;          // a metal: its highlight has its colour
+    case MaterialLook::Silver: break;        // a metal
+    case MaterialLook::RedPlastic: break;    // a plastic: its highlight has the light's colour
+    case MaterialLook::WhitePlastic: break;  // a plastic
+    case MaterialLook::Clay: break;          // no highlight at all
+  }
+  (void)m;
+  throw NotImplemented("EX2.18 lookMaterial");
+}
+
 }  // namespace shadelab::ex02

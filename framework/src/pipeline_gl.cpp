@@ -1,5 +1,6 @@
 // Framework internals: students need not read this.
 #include "framebuffer.h"
+#include "framework_lighting.h"
 #include "lighting_setup.h"
 #include "mesh_submit.h"
 #include "pipelines.h"
@@ -187,7 +188,9 @@ Image renderGlPipeline(const GlApi& gl, const Scene& scene, const Implementation
   const Mat4 view = scene.camera.viewMatrix();
   const GLuint cube_map = scene.background_cube_map ? drawBackground(gl, scene, impl.ex03()) : 0;
   if (scene.fog) impl.ex04().setFog(*scene.fog);  // after the background: fog is for the objects
-  if (scene.lighting) {
+  if (scene.lighting && usesLooks(scene)) {
+    drawFrameworkLit(gl, scene, view);  // the materials practical: the framework lights it
+  } else if (scene.lighting) {
     drawLit(gl, withStudentNormals(scene, impl.ex02()), impl, view);
   } else {
     for (const Object& object : scene.objects) {

@@ -2,6 +2,7 @@
 #include "shadelab/render.h"
 
 #include "framebuffer.h"
+#include "framework_lighting.h"
 #include "pipelines.h"
 
 #include <chrono>
@@ -26,7 +27,9 @@ RenderResult renderScene(const Scene& scene, const Implementation& impl) {
   const double cpu_start = processCpuMilliseconds();
   switch (scene.pipeline) {
     case Pipeline::Gl:
-      result.image = detail::renderGlPipeline(context->gl(), scene, impl, result.gl_errors);
+      result.image = detail::renderGlPipeline(
+          context->gl(), usesLooks(scene) ? detail::withLookMaterials(scene, impl.ex02(), result.looks) : scene, impl,
+          result.gl_errors);
       break;
     case Pipeline::Phong:
       result.image = detail::renderPhongPipeline(context->gl(), scene, impl);

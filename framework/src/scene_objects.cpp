@@ -16,6 +16,10 @@ bool usesColorMaterial(const Scene& scene) {
                                        [](const Object& o) { return o.color_material.has_value(); });
 }
 
+bool usesLooks(const Scene& scene) {
+  return std::any_of(scene.objects.begin(), scene.objects.end(), [](const Object& o) { return o.look.has_value(); });
+}
+
 }  // namespace shadelab
 
 namespace shadelab::detail {
@@ -25,7 +29,7 @@ namespace fs = std::filesystem;
 Object SceneReader::parseObject(const JsonNode& node) const {
   expectObject(node, "{\"mesh\": {\"kind\": \"cube\"}, \"color\": [1, 0, 0]}");
   checkKeys(node, {"mesh", "transform", "material", "color", "colors", "colors_ub", "draw", "normals", "texture",
-                   "texcoords", "color_material"});
+                   "texcoords", "color_material", "look"});
   Object object;
   if (auto n = member(node, "texture")) object.texture = parseTexture(*n);
   if (auto n = member(node, "normals")) object.normals = choice(*n, scene_names::kNormals);
@@ -49,6 +53,12 @@ Object SceneReader::parseObject(const JsonNode& node) const {
   }
   if (auto n = member(node, "transform")) object.transform = parseTransform(*n);
   if (auto n = member(node, "material")) object.material = parseMaterial(*n);
+  if (auto n = member(node, "look")) {
+    object.look = choice(*n, scene_names::kMaterialLooks);
+    if (auto material = member(node, "material"))
+      fail(*material, name(node) + " has a \"look\", whose material is the student's lookMaterial (EX2.18); "
+                                   "remove its \"material\"");
+  }
   parseVertexColors(node, object);
   if (object.draw == GlDraw::Framework && object.vertex_colors != VertexColors::Uniform)
     fail(firstOf(node, {"colors", "colors_ub"}),
@@ -60,6 +70,35 @@ Object SceneReader::parseObject(const JsonNode& node) const {
                                        ") has no texture coordinates");
   if (texGen(object) != TexGenMode::None) checkObjectTexGen(node, object);
   return object;
+}
+
+// A scene with looks (the materials practical) is lit by the framework's own
+// GL calls with the student's coefficients, so it may hold nothing that another
+// student function would draw: lit, "gl", mesh normals, untextured, no colour
+// material (docs/scenes.md, "Looks").
+void SceneReader::checkLooks(const JsonNode& root, const Scene& scene) const {
+  if (!usesLooks(scene)) return;
+  const JsonNode objects = *member(root, "objects");
+  std::size_t first = 0;
+  while (!scene.objects[first].look) ++first;
+  const JsonNode look = *member(element(objects, first), "look");
+  if (!scene.lighting) failAtKey(look, look.path + " is a lit material; give the scene \"lights\"");
+  if (scene.pipeline != Pipeline::Gl)
+    failAtKey(look, look.path + " is graded on the coefficients alone, lit by OpenGL itself through the "
+                                "framework's calls; give the scene \"pipeline\": \"gl\"");
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const Object& o = scene.objects[i];
+    const JsonNode object = element(objects, i);
+    const char* why = o.texture                    ? "texture"
+                      : o.color_material           ? "color_material"
+                      : o.normals != NormalSource::Mesh ? "normals"
+                                                   : nullptr;
+    if (why)
+      fail(*member(object, why), name(object) + " is in a scene with a \"look\", which the framework draws with "
+                                 "its own calls; remove its \"" + why + "\" (mesh normals only, untextured)");
+    if (o.mesh.normals.empty())
+      fail(object, name(object) + "'s mesh (" + o.mesh_description + ") has no normals to light it with");
+  }
 }
 
 // What GL's texture coordinate generation needs from the object itself (the

@@ -148,6 +148,7 @@ Scene SceneReader::load() const {
   if (auto n = member(root, "grading")) scene.grading = section(*n);
   checkColorMaterial(root, scene);
   checkTexGen(root, scene);
+  checkLooks(root, scene);
   return scene;
 }
 

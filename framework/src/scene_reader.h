@@ -70,6 +70,7 @@ class SceneReader : public JsonReader {
   void checkPipelineNeeds(const JsonNode& root, const Scene& scene) const;
   void checkColorMaterial(const JsonNode& root, const Scene& scene) const;
   void checkTexGen(const JsonNode& root, const Scene& scene) const;
+  void checkLooks(const JsonNode& root, const Scene& scene) const;
 
   mutable std::size_t vertices_ = 0, texels_ = 0;
 };

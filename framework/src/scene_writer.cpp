@@ -196,6 +196,7 @@ Json object(const Object& o, const Paths& paths) {
   unlessDefault(out, "draw", o.draw, fallback.draw, [](GlDraw d) { return name(names::kDraws, d); });
   unlessDefault(out, "normals", o.normals, fallback.normals, [](NormalSource n) { return name(names::kNormals, n); });
   if (o.color_material) out["color_material"] = name(names::kColorMaterialModes, *o.color_material);
+  if (o.look) out["look"] = name(names::kMaterialLooks, *o.look);
   if (o.texture) out["texture"] = texture(*o.texture, paths);
   if (o.texcoords_from != TexcoordSource::Mesh) {
     out["texcoords"] = name(names::kTexcoordSources, o.texcoords_from);

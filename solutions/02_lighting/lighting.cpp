@@ -245,4 +245,26 @@ void setColorMaterial(ColorMaterialMode mode) {
   glEnable(GL_COLOR_MATERIAL);
 }
 
+// The targets of the materials practical (TP3). They follow the lecture's
+// table and advice: m_a about 0.1 of the colour, m_a + m_d + m_s < 1; a metal's
+// m_s is large and has its colour, a plastic's is grey, clay has none.
+Material lookMaterial(MaterialLook look) {
+  const auto rgb = [](float r, float g, float b, float k) { return Color4{k * r, k * g, k * b, 1}; };
+  const auto metal = [&](float r, float g, float b, float shininess) {
+    return Material{rgb(r, g, b, 0.1f), rgb(r, g, b, 0.3f), rgb(r, g, b, 0.55f), {0, 0, 0, 1}, shininess};
+  };
+  const auto plastic = [&](float r, float g, float b, float shininess) {
+    return Material{rgb(r, g, b, 0.1f), rgb(r, g, b, 0.55f), rgb(1, 1, 1, 0.3f), {0, 0, 0, 1}, shininess};
+  };
+  switch (look) {
+    case MaterialLook::Gold: return metal(1.0f, 0.76f, 0.33f, 50);
+    case MaterialLook::Silver: return metal(0.95f, 0.95f, 0.97f, 70);
+    case MaterialLook::RedPlastic: return plastic(0.9f, 0.08f, 0.06f, 30);
+    case MaterialLook::WhitePlastic: return plastic(0.95f, 0.95f, 0.93f, 30);
+    case MaterialLook::Clay: return {rgb(0.72f, 0.42f, 0.28f, 0.1f), rgb(0.72f, 0.42f, 0.28f, 0.85f), {0, 0, 0, 1},
+                                     {0, 0, 0, 1}, 0};
+  }
+  return {};
+}
+
 }  // namespace shadelab::ex02

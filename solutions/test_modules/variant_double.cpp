@@ -213,4 +213,22 @@ void setColorMaterial(ColorMaterialMode mode) {
     }
 }
 
+// EX2.18, a second good answer to the materials practical, written as
+// literal coefficients (a lighter gold, a broader highlight).
+Material lookMaterial(MaterialLook look) {
+  switch (look) {
+    case MaterialLook::Gold:
+      return {{0.095f, 0.072f, 0.03f, 1}, {0.33f, 0.25f, 0.1f, 1}, {0.5f, 0.38f, 0.16f, 1}, {0, 0, 0, 1}, 40};
+    case MaterialLook::Silver:
+      return {{0.1f, 0.1f, 0.1f, 1}, {0.32f, 0.32f, 0.33f, 1}, {0.52f, 0.52f, 0.54f, 1}, {0, 0, 0, 1}, 60};
+    case MaterialLook::RedPlastic:
+      return {{0.08f, 0.005f, 0.005f, 1}, {0.48f, 0.03f, 0.03f, 1}, {0.36f, 0.36f, 0.36f, 1}, {0, 0, 0, 1}, 40};
+    case MaterialLook::WhitePlastic:
+      return {{0.09f, 0.09f, 0.09f, 1}, {0.55f, 0.55f, 0.53f, 1}, {0.3f, 0.3f, 0.3f, 1}, {0, 0, 0, 1}, 24};
+    case MaterialLook::Clay:
+      return {{0.084f, 0.048f, 0.031f, 1}, {0.6f, 0.34f, 0.22f, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}, 0};
+  }
+  return {};
+}
+
 }  // namespace shadelab::ex02

@@ -209,4 +209,20 @@ void setColorMaterial(ColorMaterialMode mode) {
   glEnable(GL_COLOR_MATERIAL);
 }
 
+// EX2.18, a third good answer to the materials practical: each look from a
+// base colour and three weights, the specular of a metal tinted by its colour.
+Material lookMaterial(MaterialLook look) {
+  struct Recipe { float r, g, b, ambient, diffuse, specular, shininess; bool metal; };
+  const Recipe recipe = look == MaterialLook::Gold         ? Recipe{1.0f, 0.78f, 0.31f, 0.1f, 0.32f, 0.55f, 55, true}
+                        : look == MaterialLook::Silver     ? Recipe{0.9f, 0.91f, 0.94f, 0.1f, 0.3f, 0.58f, 90, true}
+                        : look == MaterialLook::RedPlastic ? Recipe{0.9f, 0.1f, 0.1f, 0.1f, 0.55f, 0.3f, 20, false}
+                        : look == MaterialLook::WhitePlastic ? Recipe{0.93f, 0.93f, 0.93f, 0.1f, 0.6f, 0.28f, 30, false}
+                                                             : Recipe{0.72f, 0.44f, 0.3f, 0.08f, 0.88f, 0, 0, false};
+  const auto part = [&](float weight, bool coloured) {
+    return coloured ? Color4{weight * recipe.r, weight * recipe.g, weight * recipe.b, 1} : Color4{weight, weight, weight, 1};
+  };
+  return {part(recipe.ambient, true), part(recipe.diffuse, true), part(recipe.specular, recipe.metal), {0, 0, 0, 1},
+          recipe.shininess};
+}
+
 }  // namespace shadelab::ex02

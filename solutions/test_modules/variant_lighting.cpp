@@ -191,4 +191,20 @@ void setColorMaterial(ColorMaterialMode mode) {
   }
 }
 
+// EX2.18, another good answer to the materials practical: the lecture's table
+// with other proportions (a darker gold, a higher shininess), not the targets'.
+Material lookMaterial(MaterialLook look) {
+  const auto k = [](Color4 c, float s) { return Color4{s * c.r, s * c.g, s * c.b, 1}; };
+  const Color4 gold{1.0f, 0.8f, 0.36f, 1}, silver{0.92f, 0.93f, 0.96f, 1}, red{0.85f, 0.1f, 0.08f, 1},
+      white{0.96f, 0.96f, 0.96f, 1}, clay{0.75f, 0.45f, 0.3f, 1}, grey{1, 1, 1, 1};
+  switch (look) {
+    case MaterialLook::Gold: return {k(gold, 0.08f), k(gold, 0.25f), k(gold, 0.6f), {0, 0, 0, 1}, 64};
+    case MaterialLook::Silver: return {k(silver, 0.08f), k(silver, 0.28f), k(silver, 0.6f), {0, 0, 0, 1}, 80};
+    case MaterialLook::RedPlastic: return {k(red, 0.1f), k(red, 0.6f), k(grey, 0.25f), {0, 0, 0, 1}, 25};
+    case MaterialLook::WhitePlastic: return {k(white, 0.1f), k(white, 0.5f), k(grey, 0.32f), {0, 0, 0, 1}, 36};
+    case MaterialLook::Clay: return {k(clay, 0.1f), k(clay, 0.8f), {0, 0, 0, 1}, {0, 0, 0, 1}, 0};
+  }
+  return {};
+}
+
 }  // namespace shadelab::ex02

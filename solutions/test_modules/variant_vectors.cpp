@@ -216,4 +216,25 @@ void setColorMaterial(ColorMaterialMode mode) {
   glEnable(GL_COLOR_MATERIAL);
 }
 
+// EX2.18, the targets' proportions with colours picked by eye from the
+// targets (what a student matching the pictures would write).
+Material lookMaterial(MaterialLook look) {
+  const auto metal = [](Color4 c, float shininess) {
+    return Material{{0.1f * c.r, 0.1f * c.g, 0.1f * c.b, 1}, {0.3f * c.r, 0.3f * c.g, 0.3f * c.b, 1},
+                    {0.55f * c.r, 0.55f * c.g, 0.55f * c.b, 1}, {0, 0, 0, 1}, shininess};
+  };
+  const auto plastic = [](Color4 c, float shininess) {
+    return Material{{0.1f * c.r, 0.1f * c.g, 0.1f * c.b, 1}, {0.55f * c.r, 0.55f * c.g, 0.55f * c.b, 1},
+                    {0.3f, 0.3f, 0.3f, 1}, {0, 0, 0, 1}, shininess};
+  };
+  switch (look) {
+    case MaterialLook::Gold: return metal({0.98f, 0.74f, 0.3f, 1}, 45);
+    case MaterialLook::Silver: return metal({0.93f, 0.93f, 0.93f, 1}, 75);
+    case MaterialLook::RedPlastic: return plastic({0.88f, 0.06f, 0.06f, 1}, 32);
+    case MaterialLook::WhitePlastic: return plastic({0.93f, 0.93f, 0.93f, 1}, 28);
+    case MaterialLook::Clay: return {{0.07f, 0.04f, 0.028f, 1}, {0.62f, 0.37f, 0.24f, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}, 0};
+  }
+  return {};
+}
+
 }  // namespace shadelab::ex02

@@ -86,12 +86,26 @@ sinfo -h -o %T | grep -q idle || fail "the node did not come up"
 echo "check_slurm: single-node Slurm up ($(sinfo -h -o '%P %N %T'))"
 
 # The class, unsharded, and the docs' job array in 3 shards, then merged.
-"$shadelab" batch "$tmp/class" --out "$tmp/whole" --jobs 2 >"$tmp/whole.log" 2>&1 || fail "unsharded batch failed"
+# Exercise 01's scenes only (with every unit test): what is under test is the
+# job array, its shards and their merge, and the script's options reaching
+# batch; grading every scene is Batch.* and gradescope.*'s job (and cost this
+# test 2 minutes of CI).
+scenes=(--scenes '01_color/*')
+"$shadelab" batch "$tmp/class" --out "$tmp/whole" --jobs 2 "${scenes[@]}" >"$tmp/whole.log" 2>&1 ||
+  fail "unsharded batch failed"
 (cd "$root" && SHADELAB="$shadelab" sbatch --wait --array=1-3 --cpus-per-task=1 --output="$tmp/shard-%a.log" \
-  scripts/slurm-grade.sbatch "$tmp/class" "$tmp/sharded") || { cat "$tmp"/shard-*.log >&2; fail "the job array failed"; }
+  scripts/slurm-grade.sbatch "$tmp/class" "$tmp/sharded" "${scenes[@]}") ||
+  { cat "$tmp"/shard-*.log >&2; fail "the job array failed"; }
 ls -d "$tmp"/sharded/shard-* >/dev/null || fail "the array wrote no shard"
 [[ $(ls -d "$tmp"/sharded/shard-* | wc -l) == 3 ]] || fail "not 3 shards: $(ls "$tmp/sharded")"
 "$shadelab" batch merge "$tmp"/sharded/shard-* --out "$tmp/merged" >"$tmp/merge.log" 2>&1 || fail "batch merge failed"
+# The script passed its extra options on: only exercise 01's scenes were graded.
+python3 - "$tmp/sharded" <<'EOF2' || fail "a shard graded scenes that --scenes left out"
+import glob, json, sys
+names = [s["id"] for f in glob.glob(sys.argv[1] + "/shard-*/students/*/report/results.json")
+         for s in json.load(open(f))["scenes"]]
+assert names and all(n.startswith("01_color/") for n in names), sorted(set(names))[:5]
+EOF2
 # The same rows; hashes and points included.
 diff "$tmp/whole/gradebook.csv" "$tmp/merged/gradebook.csv" || fail "the sharded gradebook differs from the unsharded one"
 [[ $(grep -c ',graded,' "$tmp/merged/gradebook.csv") == 3 ]] || fail "not every student graded: $(cat "$tmp/merged/gradebook.csv")"

@@ -525,6 +525,29 @@ TEST_F(SceneLoader, GeneratedTexcoordsNeedWhatTheyAreGeneratedFrom) {
               2, 3, {"gouraud"});
 }
 
+// "look" (the materials practical, EX2.18): the framework lights the scene
+// itself, so it must be lit, "gl", and hold nothing another function would draw.
+TEST_F(SceneLoader, ReadsLooksAndRefusesWhatTheFrameworkCannotLightItself) {
+  const std::string lit = R"({"lights": [{}], "objects": [)";
+  const Scene s = load(lit + R"({"mesh": {"kind": "sphere"}, "look": "red_plastic"}, {"mesh": {"kind": "cube"}}]})");
+  ASSERT_TRUE(s.objects[0].look.has_value());
+  EXPECT_EQ(*s.objects[0].look, MaterialLook::RedPlastic);
+  EXPECT_FALSE(s.objects[1].look.has_value());
+  EXPECT_TRUE(usesLooks(s));
+  expectError(lit + "{\"mesh\": {\"kind\": \"sphere\"},\n  \"look\": \"golden\"}]}", 2, 11,
+              {"gold", "silver", "red_plastic", "white_plastic", "clay"});
+  expectError(lit + "{\"mesh\": {\"kind\": \"sphere\"}, \"look\": \"gold\",\n  \"material\": {}}]}", 2, 15,
+              {"lookMaterial (EX2.18)", "remove its \"material\""});
+  expectError("{\"objects\": [{\"mesh\": {\"kind\": \"sphere\"},\n  \"look\": \"gold\"}]}", 2, 3,
+              {"lit material", "\"lights\""});
+  expectError("{\"pipeline\": \"gouraud\", " + lit.substr(1) +
+                  "{\"mesh\": {\"kind\": \"sphere\"},\n  \"look\": \"gold\"}]}",
+              2, 3, {"\"pipeline\": \"gl\""});
+  expectError(lit + "{\"mesh\": {\"kind\": \"sphere\"}, \"look\": \"gold\"},\n  {\"mesh\": {\"kind\": \"cube\"}, "
+                    "\"normals\": \"face\"}]}",
+              2, 41, {"mesh normals only"});
+}
+
 TEST_F(SceneLoader, RejectsBadJsonSyntax) {
   expectError("{\n  \"title\": \"x\",\n  \"size\": [256, 256],\n}\n", 4, 1, {"invalid JSON", "comma"});
   expectError("{\n  \"title\": \"x\"\n  \"size\": [256, 256]\n}\n", 3, 3, {"invalid JSON"});

@@ -7,6 +7,8 @@
 //
 // Excluded, each for a stated reason (docs/gl-numerics.md §2.3, §5, §6):
 //  - specular_model "phong": GL has no r.v term, so there is no Mesa twin;
+//  - looks (EX2.18): no shade() to check; the framework lights them with
+//    Mesa's own lighting, which e2e/looks_test.cpp compares with the GL track;
 //  - shininess exactly 0 with an attenuated or spot light: Mesa computes
 //    (n.l)^(n.l) for the specular factor where GL 2.1 says 1;
 //  - NaN cases (a light at a vertex, k0 = k1 = k2 = 0) are rejected or avoided
@@ -28,6 +30,7 @@ bool attenuatedOrSpot(const Light& l) {
 
 bool hasMesaTwin(const Scene& s) {
   if (!s.lighting || s.specular_model != ex02::SpecularModel::Blinn) return false;
+  if (usesLooks(s)) return false;  // lit by the framework's GL calls alone (e2e/looks_test.cpp)
   const bool zero_shininess = std::any_of(s.objects.begin(), s.objects.end(),
                                           [](const Object& o) { return o.material.shininess == 0; });
   return !(zero_shininess && std::any_of(s.lights.begin(), s.lights.end(), attenuatedOrSpot));

@@ -1,7 +1,7 @@
 # The viewer (docs/viewer.md): ctest -L viewer.
 # Window-free parts: settings, the scene writer, camera, heatmap, the module
 # builder, the state model and the scripted mode.
-shadelab_add_test(viewer_core_tests viewer_core_test.cpp viewer_state_test.cpp
+shadelab_add_test(viewer_core_tests viewer_core_test.cpp viewer_state_test.cpp look_source_test.cpp
   LABELS viewer
   LIBS shadelab::viewer_core)
 add_dependencies(viewer_core_tests shadelab_exercises shadelab)  # shadelab: the report the viewer is checked against

@@ -1,6 +1,8 @@
 #include "panel.h"
 
 #include "scene_edit.h"
+#include "shadelab/grader/look_hints.h"
+#include "shadelab/scene_names.h"
 #include "view_images.h"
 #include "viewer_style.h"
 
@@ -159,6 +161,32 @@ void pipelineSection(ViewerState& state) {
   }
 }
 
+bool materialWidgets(Material& m) {
+  bool changed = colorEdit("ambient", m.ambient);
+  changed |= colorEdit("diffuse", m.diffuse);
+  changed |= colorEdit("specular", m.specular);
+  changed |= colorEdit("emission", m.emission);
+  changed |= ImGui::SliderFloat("shininess", &m.shininess, 0, 128, "%.1f");
+  return changed;
+}
+
+// A look (EX2.18): sliders that try a material instead of your lookMaterial,
+// the lecture's hints on what is drawn, and the button that writes the tried
+// material into your source (docs/viewer.md, "Looks").
+void lookWidgets(ViewerState& state, std::size_t index) {
+  const Object& obj = state.slot().edited.objects[index];
+  const std::string name(scene_names::nameOf(scene_names::kMaterialLooks, *obj.look));
+  const auto& drawn = state.shown().actual.looks;
+  const auto it = std::find_if(drawn.begin(), drawn.end(), [&](const LookMaterial& l) { return l.look == *obj.look; });
+  ImGui::TextWrapped("look %s: %s", name.c_str(),
+                     obj.look_trial ? "the material tried here (not yet in your file)" : "your lookMaterial");
+  Material m = obj.look_trial ? *obj.look_trial : it != drawn.end() ? it->material : Material{};
+  if (materialWidgets(m)) state.tryLook(index, m);
+  if (obj.look_trial && ImGui::Button("write into lighting.cpp")) state.writeLook(index);
+  if (it != drawn.end())
+    for (const std::string& hint : grader::lookHints(*it)) wrappedIn(kYellow, "hint: " + hint);
+}
+
 // Each object's material; a scene of one object shows it without a tree node.
 void materialsSection(ViewerState& state, PanelState& panel) {
   Scene& e = state.slot().edited;
@@ -167,12 +195,14 @@ void materialsSection(ViewerState& state, PanelState& panel) {
     Object& obj = e.objects[i];
     ImGui::PushID(int(i));
     if (e.objects.size() == 1 || ImGui::TreeNode("object", "object %zu: %s", i, obj.mesh_description.c_str())) {
+      if (obj.look) {
+        lookWidgets(state, i);
+        if (e.objects.size() != 1) ImGui::TreePop();
+        ImGui::PopID();
+        continue;
+      }
       Material& m = obj.material;
-      bool changed = colorEdit("ambient", m.ambient);
-      changed |= colorEdit("diffuse", m.diffuse);
-      changed |= colorEdit("specular", m.specular);
-      changed |= colorEdit("emission", m.emission);
-      changed |= ImGui::SliderFloat("shininess", &m.shininess, 0, 128, "%.1f");
+      const bool changed = materialWidgets(m);
       if (i == 0) {
         const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
         panel.shininess_widget[0] = a.x, panel.shininess_widget[1] = a.y;

@@ -188,6 +188,7 @@ std::vector<Pipeline> allowedPipelines(const Scene& scene) {
   const bool textured = std::any_of(scene.objects.begin(), scene.objects.end(), [](const Object& o) { return o.texture.has_value() || texGen(o) != TexGenMode::None; });
   const bool sphere = std::any_of(scene.objects.begin(), scene.objects.end(), [](const Object& o) { return o.texcoords_from == TexcoordSource::LatLong; });
   std::vector<Pipeline> out;
+  if (usesLooks(scene)) return {Pipeline::Gl};  // the framework lights looks, in GL (docs/scenes.md)
   if (!sphere) out.push_back(Pipeline::Gl);
   if (!sphere && !textured && scene.lighting) out.push_back(Pipeline::Gouraud);
   out.push_back(Pipeline::Phong);

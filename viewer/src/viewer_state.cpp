@@ -1,5 +1,8 @@
 #include "viewer_state.h"
 
+#include "look_source.h"
+#include "shadelab/scene_names.h"
+
 #include "scene_edit.h"
 #include "shadelab/scene_writer.h"
 
@@ -63,6 +66,7 @@ Rendered renderWith(const Scene& scene, const Implementation& impl) {
     out.renderer = r.gl.renderer;
     out.gl_errors = std::move(r.gl_errors);
     out.numeric = r.numeric;
+    out.looks = std::move(r.looks);
   } else {
     out.error = std::move(caught.message);
   }
@@ -183,6 +187,34 @@ void ViewerState::saveEdited(const fs::path& file) {
   } catch (const std::exception& error) {
     setMessage(error.what(), true);
   }
+}
+
+void ViewerState::tryLook(std::size_t index, const Material& material) {
+  Object& object = slot().edited.objects.at(index);
+  if (!object.look) return;
+  object.look_trial = material;
+  markEdited();
+}
+
+void ViewerState::writeLook(std::size_t index) {
+  Object& object = slot().edited.objects.at(index);
+  if (!object.look || !object.look_trial) return setMessage("no material tried for this object", true);
+  const fs::path file = o_.root / "exercises" / "02_lighting" / "lighting.cpp";
+  const MaterialLook look = *object.look;
+  const Material tried = *object.look_trial;
+  try {
+    writeLookInto(file, look, tried);
+  } catch (const std::exception& error) {
+    return setMessage(error.what(), true);
+  }
+  // Every object of this look is drawn from the file from now on.
+  for (Object& o : slot().edited.objects)
+    if (o.look == look) o.look_trial.reset();
+  setMessage("wrote " + std::string(scene_names::nameOf(scene_names::kMaterialLooks, look)) + "'s material into " +
+                 file.string() + ": " + lookReturnStatement(tried),
+             false);
+  markEdited();
+  requestBuild();
 }
 
 void ViewerState::setMessage(std::string text, bool is_error) {

@@ -61,6 +61,7 @@ struct Rendered {
   std::vector<std::string> gl_errors;
   NumericIssues numeric;
   std::vector<std::string> calls;  // what the framework called (the student's module records them)
+  std::vector<LookMaterial> looks;  // looks (EX2.18): the material each was drawn with
 };
 
 Rendered renderWith(const Scene& scene, const Implementation& implementation);
@@ -121,6 +122,14 @@ class ViewerState {
   void applyScriptedEdit(const std::vector<std::string>& settings);
   // Saves the edited scene as a scene file; the message says where, or why not.
   void saveEdited(const std::filesystem::path& file);
+  // The materials practical (docs/viewer.md, "Looks"): the material the look
+  // of the current scene's object `index` is drawn with instead of your
+  // lookMaterial, until written or reset.
+  void tryLook(std::size_t index, const Material& material);
+  // Writes that object's tried material into exercises/02_lighting/lighting.cpp
+  // as the return of its look's case (look_source.h), drops the trial and
+  // rebuilds; the message says what was written, or why not.
+  void writeLook(std::size_t index);
 
   // ---- implementations ----
   void loadReferenceImplementation();

@@ -31,7 +31,8 @@ namespace shadelab {
   X(glUniformMatrix4fv) X(glUniform1f) X(glGenBuffers) X(glBindBuffer) X(glBufferData)                   \
   X(glDeleteBuffers) X(glGenVertexArrays) X(glBindVertexArray) X(glDeleteVertexArrays)    \
   X(glVertexAttribPointer) X(glEnableVertexAttribArray) X(glDrawArrays)                 \
-  X(glGenTextures) X(glBindTexture) X(glTexParameteri) X(glTexParameterfv) X(glTexImage2D)
+  X(glGenTextures) X(glBindTexture) X(glTexParameteri) X(glTexParameterfv) X(glTexImage2D)                 \
+  X(glLightfv) X(glLightf) X(glLightModelfv) X(glLightModeli) X(glMaterialfv) X(glMaterialf)
 
 struct GlApi {
 #define SHADELAB_GL_MEMBER(name) decltype(&::name) name = nullptr;

@@ -21,6 +21,12 @@ struct NumericIssues {
   bool any() const { return nan + inf + negative > 0; }
 };
 
+// A look of the materials practical and the material the student gave it (EX2.18).
+struct LookMaterial {
+  MaterialLook look = MaterialLook::Gold;
+  Material material;
+};
+
 struct RenderResult {
   Image image;                          // 8-bit values as floats k/255, row 0 at the top
   double milliseconds = 0;              // drawing + shading + read-back, without context creation
@@ -28,6 +34,7 @@ struct RenderResult {
   GlInfo gl;                            // the context that rendered it
   std::vector<std::string> gl_errors;   // glGetError codes left by the student's GL calls
   NumericIssues numeric;
+  std::vector<LookMaterial> looks;      // scenes with looks: what lookMaterial returned, once per look
 };
 
 NumericIssues findNumericIssues(const Image& image);

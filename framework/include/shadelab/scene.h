@@ -143,6 +143,12 @@ struct Object {
   // "color_material": which material colors follow the vertex colors (lit
   // scenes). In a scene where any object has one, the others count as None.
   std::optional<ColorMaterialMode> color_material;
+  // "look": the material comes from the student's lookMaterial (EX2.18), and
+  // the framework lights the scene itself (docs/scenes.md, "Looks").
+  std::optional<MaterialLook> look;
+  // The viewer's sliders on a look (never read from a file): this material is
+  // drawn instead of asking lookMaterial.
+  std::optional<Material> look_trial;
 };
 
 // The texture coordinate generation GL does for an object (None unless generated).
@@ -170,6 +176,9 @@ struct Scene;
 // then every object's vertex colors go through the student's colorMaterial
 // (EX2.16) or setColorMaterial (EX2.17), None where an object gives no mode.
 bool usesColorMaterial(const Scene& scene);
+// Whether any object has a "look": then the gl pipeline sets the lights and
+// materials with the framework's own GL calls, so the scene grades EX2.18 alone.
+bool usesLooks(const Scene& scene);
 
 struct Scene {
   std::filesystem::path file;   // the JSON file it was loaded from

@@ -31,6 +31,11 @@ inline constexpr EnumName<ColorMaterialMode> kColorMaterialModes[] = {
     {"none", ColorMaterialMode::None},         {"ambient", ColorMaterialMode::Ambient},
     {"diffuse", ColorMaterialMode::Diffuse},   {"specular", ColorMaterialMode::Specular},
     {"emission", ColorMaterialMode::Emission}, {"ambient_and_diffuse", ColorMaterialMode::AmbientAndDiffuse}};
+inline constexpr EnumName<MaterialLook> kMaterialLooks[] = {{"gold", MaterialLook::Gold},
+                                                          {"silver", MaterialLook::Silver},
+                                                          {"red_plastic", MaterialLook::RedPlastic},
+                                                          {"white_plastic", MaterialLook::WhitePlastic},
+                                                          {"clay", MaterialLook::Clay}};
 // glTexImage2D's format of client pixels: the components per pixel.
 inline constexpr EnumName<int> kPixelFormats[] = {{"rgb", 3}, {"rgba", 4}};
 inline constexpr EnumName<NormalSource> kNormals[] = {

@@ -78,7 +78,7 @@ double ciede2000(const Lab& p, const Lab& q) {
   return std::sqrt(L * L + C * C + H * H + rt * C * H);
 }
 
-ColourDifference colourDifference(const Image& actual, const Image& expected) {
+std::vector<double> pixelColourDifferences(const Image& actual, const Image& expected) {
   if (actual.width != expected.width || actual.height != expected.height)
     throw std::invalid_argument("colourDifference: the images differ in size");
   std::vector<double> differences;
@@ -90,6 +90,14 @@ ColourDifference colourDifference(const Image& actual, const Image& expected) {
       const bool same = a[0] == e[0] && a[1] == e[1] && a[2] == e[2];
       differences.push_back(same ? 0 : ciede2000(labFromSrgb(a[0], a[1], a[2]), labFromSrgb(e[0], e[1], e[2])));
     }
+  return differences;
+}
+
+ColourDifference colourDifference(const Image& actual, const Image& expected) {
+  return summarise(pixelColourDifferences(actual, expected));
+}
+
+ColourDifference summarise(std::vector<double> differences) {
   ColourDifference d;
   if (differences.empty()) return d;
   double sum = 0;

@@ -155,6 +155,10 @@ Comparison compareImages(const Image& actual, const Image& expected, const Toler
     return c;
   }
   plainMetrics(actual, expected, c);
+  if (tolerance.delta_e) {
+    comparePerceptually(actual, expected, *tolerance.delta_e, c);
+    return c;
+  }
   const auto a = toBytes(actual), e = toBytes(expected);
   const int w = actual.width, h = actual.height, r = tolerance.position_tolerance;
   const bool enveloped = envelope.width == w && envelope.height == h;

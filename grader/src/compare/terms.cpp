@@ -14,8 +14,11 @@ const char* toString(Term term) {
 
 // With colour material the vertex color feeds the terms through the student's
 // colorMaterial or glColorMaterial, so zeroing coefficients no longer leaves one
-// term: such scenes have no breakdown (docs/grading.md).
-bool hasTermBreakdown(const Scene& scene) { return scene.lighting && !usesColorMaterial(scene); }
+// term: such scenes have no breakdown (docs/grading.md). Nor have looks: their
+// material is the student's (EX2.18), so the scene's coefficients zero nothing.
+bool hasTermBreakdown(const Scene& scene) {
+  return scene.lighting && !usesColorMaterial(scene) && !usesLooks(scene);
+}
 
 Scene isolateTerm(const Scene& scene, Term term) {
   Scene only = scene;

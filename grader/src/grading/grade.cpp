@@ -3,6 +3,7 @@
 #include "shadelab/atomic_file.h"
 #include "shadelab/grader/envelope.h"
 #include "shadelab/grader/localise.h"
+#include "shadelab/grader/look_hints.h"
 #include "shadelab/grader/mistake_naming.h"
 #include "shadelab/grader/reference_timings.h"
 #include "shadelab/grader/timing.h"
@@ -255,6 +256,8 @@ GradeRun grade(const GradeOptions& options) {
     g.gl = r.render.gl;
     g.gl_errors = r.render.gl_errors;
     g.numeric = r.render.numeric;
+    for (const LookMaterial& look : r.render.looks)
+      for (std::string& hint : lookHints(look)) g.hints.push_back(std::move(hint));
     g.status = statusOf(r.outcome);
     g.message = r.message;
     explainNeededStub(g);

@@ -22,7 +22,7 @@ double share(const JsonReader& r, const JsonNode& n) {
 Tolerance parseTolerance(const JsonReader& r, const JsonNode& node, Tolerance tolerance) {
   r.expectObject(node, "{\"channel_threshold\": 2, \"max_failing_fraction\": 0.001, \"why\": \"...\"}");
   r.checkKeys(node, {"channel_threshold", "position_tolerance", "max_failing_fraction", "max_rmse",
-                     "zero_credit_fraction", "why"});
+                     "zero_credit_fraction", "delta_e", "why"});
   if (auto n = r.member(node, "channel_threshold")) tolerance.channel_threshold = r.integer(*n, 0, 255);
   if (auto n = r.member(node, "position_tolerance")) tolerance.position_tolerance = r.integer(*n, 0, 4);
   if (auto n = r.member(node, "max_failing_fraction")) tolerance.max_failing_fraction = share(r, *n);
@@ -34,6 +34,19 @@ Tolerance parseTolerance(const JsonReader& r, const JsonNode& node, Tolerance to
     }
   }
   if (auto n = r.member(node, "why")) tolerance.why = r.string(*n);
+  if (auto n = r.member(node, "delta_e")) {
+    r.expectObject(*n, "{\"mean\": 3, \"p95\": 8} (CIEDE2000 over the object)");
+    r.checkKeys(*n, {"mean", "p95"});
+    DeltaEBound bound;
+    for (auto [key, field] : {std::pair{"mean", &bound.mean}, {"p95", &bound.p95}}) {
+      const auto value = r.member(*n, key);
+      if (!value) r.fail(*n, n->path + " needs \"" + key + "\", e.g. {\"mean\": 3, \"p95\": 8}");
+      *field = r.real(*value);
+      if (!(*field > 0 && *field <= 100))
+        r.fail(*value, value->path + " must be in (0, 100] (CIEDE2000); got " + shown(**value));
+    }
+    tolerance.delta_e = bound;
+  }
   if (tolerance.zero_credit_fraction < tolerance.max_failing_fraction) {
     r.fail(node, r.name(node) + ": zero_credit_fraction (" + std::to_string(tolerance.zero_credit_fraction) +
                      ") must be at least max_failing_fraction (" +

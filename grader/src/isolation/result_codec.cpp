@@ -62,6 +62,8 @@ void encode(Writer& w, const WorkerResult& r) {
   w.floats(r.render.image.pixels);
   w.pod<std::uint64_t>(r.called.size());
   for (const auto& c : r.called) w.str(c);
+  w.pod<std::uint64_t>(r.render.looks.size());
+  for (const auto& l : r.render.looks) w.pod(l);
 }
 
 WorkerResult decode(Reader& in) {
@@ -87,6 +89,13 @@ WorkerResult decode(Reader& in) {
   static const std::vector<std::string> declared = declaredFunctions();
   for (auto n = calls; n > 0; --n)
     if (std::string c = in.str(); std::find(declared.begin(), declared.end(), c) != declared.end()) r.called.push_back(c);
+  const auto looks = in.pod<std::uint64_t>();
+  if (looks > 64) throw std::runtime_error("corrupt worker result");
+  for (auto n = looks; n > 0; --n) {
+    const auto look = in.pod<LookMaterial>();
+    // The look's value, like every value here, is the worker's word: only a declared one is kept.
+    if (static_cast<int>(look.look) >= 0 && look.look <= MaterialLook::Clay) r.render.looks.push_back(look);
+  }
   return r;
 }
 

@@ -27,6 +27,7 @@ nlohmann::json gradescopeJson(const GradeRun& run) {
                 s.localisation.explanation;
     if (s.mistake) output += "\n" + describeMistake(*s.mistake);
     if (!s.term_summary.empty()) output += "\nTerm by term: " + s.term_summary;
+    for (const auto& h : s.hints) output += "\nHint: " + h;
     if (!s.roles.tests.empty()) output += "\nThis scene tests: " + joinCalls(s.roles.tests);
     if (!s.roles.also_calls.empty()) output += "\nIt also calls: " + joinCalls(s.roles.also_calls);
     tests.push_back({{"name", s.entry.id() + (s.title.empty() ? "" : ": " + s.title)},

@@ -229,6 +229,7 @@ class Page {
     }
     if (!s.term_summary.empty()) out_ << "<p class=\"terms\"><b>Term by term:</b> " << esc(s.term_summary) << "</p>\n";
     for (const auto& e : s.gl_errors) out_ << "<p class=\"reason\">GL reported " << esc(e) << "</p>\n";
+    for (const auto& h : s.hints) out_ << "<p class=\"hint\"><b>Hint:</b> " << esc(h) << "</p>\n";
     if (s.numeric.any())
       out_ << "<p class=\"reason\">Your output held " << s.numeric.nan << " NaN, " << s.numeric.inf << " infinite and "
            << s.numeric.negative << " negative values (first at pixel " << s.numeric.first_x << ", " << s.numeric.first_y
@@ -346,7 +347,7 @@ table{border-collapse:collapse;margin:8px 0}td,th{border-bottom:1px solid #e5e7e
 .card{border-left:5px solid #1a7f37;background:#fff;margin:10px 0;padding:6px 12px;border-radius:6px}
 .card.fail{border-left-color:#cf222e}.card.warn{border-left-color:#b58100}.card.todo{border-left-color:#6e7781}.card.error{border-left-color:#8250df}
 summary{cursor:pointer;padding:4px 0}.points{float:right;font-variant-numeric:tabular-nums}
-.reason{margin:6px 0}.mistake{background:#fff8c5;border:1px solid #d4a72c;padding:6px 10px;border-radius:6px}
+.reason{margin:6px 0}.hint{margin:6px 0;border-left:4px solid #8250df;padding:2px 10px}.mistake{background:#fff8c5;border:1px solid #d4a72c;padding:6px 10px;border-radius:6px}
 .tabs button{border:1px solid #c9ced6;background:#f3f4f6;padding:3px 10px;border-radius:4px;cursor:pointer;margin-right:4px}
 .tabs button.active{background:#0969da;color:#fff;border-color:#0969da}
 .view{display:none;margin:8px 0}.views[data-view=side] .side,.views[data-view=slider] .stack,.views[data-view=onion] .stack,

@@ -37,13 +37,17 @@ nlohmann::json comparisonJson(const Comparison& c) {
           {"failing_pixels", c.failing_pixels}, {"failing_fraction", c.failing_fraction},
           {"unmatched_in_place", c.unmatched_in_place}, {"constant_image_fraction", c.constant_image_fraction},
           {"zero_credit_at", c.zero_credit_at}, {"stiff_pixels", c.stiff_pixels},
-          {"failing_stiff_pixels", c.failing_stiff_pixels}, {"worst_pixels", worst}};
+          {"failing_stiff_pixels", c.failing_stiff_pixels}, {"worst_pixels", worst},
+          {"delta_e", c.perceptual ? nlohmann::json{{"object_pixels", c.object_pixels}, {"mean", c.delta_e_mean},
+                                                    {"p95", c.delta_e_p95}, {"max", c.delta_e_max}}
+                                   : nlohmann::json()}};
 }
 
 nlohmann::json toleranceJson(const Tolerance& t) {
   return {{"channel_threshold", t.channel_threshold}, {"position_tolerance", t.position_tolerance},
           {"max_failing_fraction", t.max_failing_fraction}, {"max_rmse", t.max_rmse},
-          {"zero_credit_fraction", t.zero_credit_fraction}, {"why", t.why}};
+          {"zero_credit_fraction", t.zero_credit_fraction}, {"why", t.why},
+          {"delta_e", t.delta_e ? nlohmann::json{{"mean", t.delta_e->mean}, {"p95", t.delta_e->p95}} : nlohmann::json()}};
 }
 
 std::string compilerDescription() {
@@ -73,7 +77,10 @@ void printTable(const GradeRun& run, std::ostream& out) {
     const bool compared = s.status == Status::Pass || s.status == Status::Warn || s.status == Status::Fail;
     out << pad(s.entry.id(), id_width) << "  " << pad(toString(s.status), 16)
         << pad(fixed(s.points, 1) + "/" + fixed(s.max_points, 1), 12)
-        << pad(compared ? std::to_string(s.comparison.matched_max_error) + "/255" : "-", 9)
+        << pad(!compared                 ? "-"
+               : s.comparison.perceptual ? "dE " + fixed(s.comparison.delta_e_max, 1)
+                                         : std::to_string(s.comparison.matched_max_error) + "/255",
+               9)
         << pad(compared ? fixed(100 * s.comparison.failing_fraction, 2) + "%" : "-", 10)
         << pad(s.status == Status::NotImplemented ? std::string("-") : fixed(s.render_ms, 1), 11)
         << (s.reference_render_ms > 0 ? fixed(s.reference_render_ms, 1) : std::string("-")) << "\n";
@@ -92,6 +99,7 @@ void printTable(const GradeRun& run, std::ostream& out) {
     }
     if (!s.term_summary.empty()) out << "    " << s.term_summary << "\n";
     for (const auto& e : s.gl_errors) out << "    GL reported " << e << " during the student's calls\n";
+    for (const auto& h : s.hints) out << "    hint: " << h << "\n";
     if (s.numeric.any())
       out << "    your output had " << s.numeric.nan << " NaN, " << s.numeric.inf << " infinite and " << s.numeric.negative
           << " negative channel values (first at pixel " << s.numeric.first_x << ", " << s.numeric.first_y
@@ -157,7 +165,7 @@ nlohmann::json toJson(const GradeRun& run) {
         {"localisation", {{"look_at", s.localisation.look_at}, {"fixed_by", s.localisation.fixed_by},
                           {"failing_units", s.localisation.failing_units},
                           {"substitution_tried", s.localisation.substitution_tried},
-                          {"explanation", s.localisation.explanation}}}, {"gl_errors", s.gl_errors}, {"files", files},
+                          {"explanation", s.localisation.explanation}}}, {"gl_errors", s.gl_errors}, {"hints", s.hints}, {"files", files},
         {"numeric", {{"nan", s.numeric.nan}, {"inf", s.numeric.inf}, {"negative", s.numeric.negative},
                      {"first_pixel", {s.numeric.first_x, s.numeric.first_y}}}},
         {"renderer", {{"backend", s.gl.backend}, {"version", s.gl.version}, {"renderer", s.gl.renderer},

@@ -87,7 +87,7 @@ const std::vector<Knob> kKnobs = {
     {"pipeline", "which code shades: gl (the GL track; Mesa lights per vertex), gouraud (your C++ per vertex), phong (your C++ per pixel)",
      always,
      [](const Scene& s) -> Values {
-       if (sceneKind(s) != "lighting") return {};
+       if (sceneKind(s) != "lighting" || usesLooks(s)) return {};  // looks: gl only (docs/scenes.md)
        if (s.pipeline == Pipeline::Gl) return {"gl", "gouraud", "phong"};
        return {"gouraud", "phong"};
      },

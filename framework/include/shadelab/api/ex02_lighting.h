@@ -93,6 +93,17 @@ Mat3 normalMatrix(const Mat4& modelview);
 //        lighting glColor is ignored: the material comes back unchanged.
 Material colorMaterial(const Material& material, const Color4& color, ColorMaterialMode mode);
 
+// EX2.18 The lecture's materials practical (TP3): the coefficients that give
+//        `look` its appearance, chosen by you. Each look's scene lights your
+//        material with OpenGL's own lighting (the framework's calls, not yours)
+//        and compares it with a target rendered from coefficients you do not
+//        see, by perceptual colour difference: any material that looks right
+//        passes (docs/grading.md, "Looks"). Colours in [0, 1], alpha 1,
+//        shininess in [0, 128]. The lecture's advice (m_a + m_d + m_s < 1,
+//        m_a about 0.1, shininess in [0, 100]; a metal's highlight has its
+//        colour, a plastic's the light's, clay has none) comes back as hints.
+Material lookMaterial(MaterialLook look);
+
 // ---- GL track: you write the OpenGL calls -------------------------------------
 // The framework calls, in this order: enableLighting, setLightModel, setLight for
 // each light (with the camera's view matrix on the modelview stack, so GL moves
@@ -152,4 +163,5 @@ void setColorMaterial(ColorMaterialMode mode);
   X(EX2_14, setMaterial, Gl)           \
   X(EX2_15, drawLitMesh, Gl)          \
   X(EX2_16, colorMaterial, Math)       \
-  X(EX2_17, setColorMaterial, Gl)
+  X(EX2_17, setColorMaterial, Gl)       \
+  X(EX2_18, lookMaterial, Math)

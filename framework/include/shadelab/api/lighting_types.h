@@ -32,6 +32,10 @@ struct Light {
 // None: GL_COLOR_MATERIAL is off, so under lighting glColor is ignored.
 enum class ColorMaterialMode { None, Ambient, Diffuse, Specular, Emission, AmbientAndDiffuse };
 
+// The looks of the lecture's materials practical (TP3, EX2.18): a metal, a
+// plastic and clay, by name.
+enum class MaterialLook { Gold, Silver, RedPlastic, WhitePlastic, Clay };
+
 struct LightModel {
   Color4 ambient{0.2f, 0.2f, 0.2f, 1};
   bool local_viewer = false;

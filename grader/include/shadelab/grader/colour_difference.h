@@ -6,6 +6,8 @@
 
 #include "shadelab/image.h"
 
+#include <vector>
+
 namespace shadelab::grader {
 
 struct Lab {
@@ -22,5 +24,10 @@ struct ColourDifference {
   double mean = 0, p95 = 0, max = 0;
 };
 ColourDifference colourDifference(const Image& actual, const Image& expected);
+
+// CIEDE2000 per pixel, row 0 at the top (alpha ignored); and the mean, 95th
+// percentile and maximum of any such list (all 0 when it is empty).
+std::vector<double> pixelColourDifferences(const Image& actual, const Image& expected);
+ColourDifference summarise(std::vector<double> differences);
 
 }  // namespace shadelab::grader

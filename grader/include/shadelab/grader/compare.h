@@ -53,6 +53,11 @@ struct Comparison {
   double zero_credit_at = 0;           // the failing share that earns no credit, after the baseline
   std::vector<PixelDifference> worst;  // largest matched errors first, at most 10
   std::vector<std::uint8_t> error_map; // matched error per pixel, row 0 at the top (for the heatmap)
+  // A perceptual comparison (Tolerance::delta_e): CIEDE2000 over the object's
+  // pixels; error_map then holds 4 x the difference, worst[].error the rounded one.
+  bool perceptual = false;
+  long object_pixels = 0;
+  double delta_e_mean = 0, delta_e_p95 = 0, delta_e_max = 0;
 
 };
 
@@ -61,6 +66,10 @@ struct Comparison {
 // error counted (map, RMSE, worst pixels) is what lies beyond the slack.
 Comparison compareImages(const Image& actual, const Image& expected, const Tolerance& tolerance,
                          const Image& envelope = Image());
+
+// The perceptual comparison compareImages makes when tolerance.delta_e is set
+// (perceptual_compare.cpp): `c` already holds the size and plain metrics.
+void comparePerceptually(const Image& actual, const Image& expected, const DeltaEBound& bound, Comparison& c);
 
 // |actual - expected| scaled by `gain`, opaque; the report's difference view.
 Image differenceImage(const Image& actual, const Image& expected, float gain = 8.0f);

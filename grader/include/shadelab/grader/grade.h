@@ -67,6 +67,9 @@ struct SceneGrade {
   GlInfo gl;
   std::vector<std::string> gl_errors;
   NumericIssues numeric;
+  // Looks (EX2.18): the lecture's advice the student's material does not follow
+  // (look_hints.h); words only, never points.
+  std::vector<std::string> hints;
   std::vector<TermCheck> terms;           // failing lit scenes only
   std::string term_summary;               // which terms differ, in words ("" = no breakdown)
   std::vector<MistakeCandidate> mistake_candidates;  // failing scenes: stored mistake images it resembles

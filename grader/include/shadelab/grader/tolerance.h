@@ -8,6 +8,7 @@
 #include "shadelab/scene.h"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,12 @@ namespace shadelab::grader {
 // The built-in values are the shipped ones (every grading.json and docs/grading.md
 // say the same; tests/grader/policy_test.cpp checks it): `shadelab compare`
 // without --scene uses them.
+// A perceptual bound (the materials practical, docs/grading.md "Looks"):
+// CIEDE2000 between render and reference over the object's pixels.
+struct DeltaEBound {
+  double mean = 0, p95 = 0;
+};
+
 struct Tolerance {
   int channel_threshold = 1;           // max |actual - expected| per channel, in 8-bit steps
   int position_tolerance = 1;          // px: a pixel also matches one within +-N px, in both images (dEQP)
@@ -23,6 +30,9 @@ struct Tolerance {
   double max_rmse = 3;                 // bound on the matched RMSE, 8-bit steps: a blank image cannot pass
   double zero_credit_fraction = 0.01;  // partial credit falls linearly to 0 at this failing share
   std::string why;                     // why this scene departs from its exercise's defaults
+  // Set: the scene is compared by perceptual colour difference against this
+  // bound instead of per channel (the fields above then play no part).
+  std::optional<DeltaEBound> delta_e;
 };
 
 struct Grading {
