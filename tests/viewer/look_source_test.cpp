@@ -88,6 +88,7 @@ TEST(LookSource, TheStateDrawsTheTrialAndWritesItIntoTheStudentsFile) {
   state.render(false);
   ASSERT_EQ(state.shown().actual.looks.size(), 1u);
   EXPECT_EQ(state.shown().actual.looks[0].material.shininess, tried().shininess) << "the trial is what is drawn";
+  EXPECT_TRUE(state.slot().edited.objects[1].look_trial) << "the torus is gold too: one look, one material";
   EXPECT_NE(state.shown().actual.looks[0].material.shininess, solutions.shininess);
 
   state.writeLook(0);

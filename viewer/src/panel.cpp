@@ -95,9 +95,12 @@ void scoreSection(const ViewerState& state) {
     const auto& t = grading.tolerance;
     if (shown.comparison->passed) ImGui::TextColored(kGreen, "PASS  %g/%g pt", grading.points, grading.points);
     else ImGui::TextColored(kRed, "FAIL  0/%g pt", grading.points);
-    ImGui::TextWrapped("max error %g/255; %.3f%% of the pixels over %d/255 (allowed %.3f%%)",
-                       double(shown.comparison->max_error), 100 * shown.comparison->failing_fraction,
-                       t.channel_threshold, 100 * t.max_failing_fraction);
+    if (shown.comparison->perceptual)  // a look: the perceptual bound's words (docs/grading.md, "Looks")
+      ImGui::TextWrapped("%s", shown.comparison->reason.c_str());
+    else
+      ImGui::TextWrapped("max error %g/255; %.3f%% of the pixels over %d/255 (allowed %.3f%%)",
+                         double(shown.comparison->max_error), 100 * shown.comparison->failing_fraction,
+                         t.channel_threshold, 100 * t.max_failing_fraction);
     wrappedIn(kGray, "against the " + shown.expected_source);
   } else if (state.expectedPending()) {
     ImGui::TextColored(kGray, "score: updates when the camera stops");
@@ -194,7 +197,10 @@ void materialsSection(ViewerState& state, PanelState& panel) {
   for (std::size_t i = 0; i < e.objects.size(); ++i) {
     Object& obj = e.objects[i];
     ImGui::PushID(int(i));
-    if (e.objects.size() == 1 || ImGui::TreeNode("object", "object %zu: %s", i, obj.mesh_description.c_str())) {
+    // A look's sliders are the practical's tool: shown open.
+    const ImGuiTreeNodeFlags open = obj.look ? ImGuiTreeNodeFlags_DefaultOpen : 0;
+    if (e.objects.size() == 1 ||
+        ImGui::TreeNodeEx("object", open, "object %zu: %s", i, obj.mesh_description.c_str())) {
       if (obj.look) {
         lookWidgets(state, i);
         if (e.objects.size() != 1) ImGui::TreePop();

@@ -190,9 +190,11 @@ void ViewerState::saveEdited(const fs::path& file) {
 }
 
 void ViewerState::tryLook(std::size_t index, const Material& material) {
-  Object& object = slot().edited.objects.at(index);
+  const Object& object = slot().edited.objects.at(index);
   if (!object.look) return;
-  object.look_trial = material;
+  // A look is one material: every object of that look is drawn with the trial.
+  for (Object& o : slot().edited.objects)
+    if (o.look == object.look) o.look_trial = material;
   markEdited();
 }
 

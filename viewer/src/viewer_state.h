@@ -123,8 +123,8 @@ class ViewerState {
   // Saves the edited scene as a scene file; the message says where, or why not.
   void saveEdited(const std::filesystem::path& file);
   // The materials practical (docs/viewer.md, "Looks"): the material the look
-  // of the current scene's object `index` is drawn with instead of your
-  // lookMaterial, until written or reset.
+  // of the current scene's object `index` (every object of that look) is drawn
+  // with instead of your lookMaterial, until written or reset.
   void tryLook(std::size_t index, const Material& material);
   // Writes that object's tried material into exercises/02_lighting/lighting.cpp
   // as the return of its look's case (look_source.h), drops the trial and

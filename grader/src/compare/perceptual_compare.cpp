@@ -71,6 +71,7 @@ void comparePerceptually(const Image& actual, const Image& expected, const Delta
   c.delta_e_mean = d.mean, c.delta_e_p95 = d.p95, c.delta_e_max = d.max;
   c.failing_fraction = c.object_pixels > 0 ? double(c.failing_pixels) / double(c.object_pixels) : 0;
   c.matched_max_error = int(std::round(d.max));
+  c.matched_rmse = c.rmse;  // no position tolerance here: the plain RMSE (the report's error-against-time chart)
 
   const bool mean_ok = d.mean <= bound.mean, p95_ok = d.p95 <= bound.p95;
   c.passed = mean_ok && p95_ok;

@@ -287,8 +287,8 @@ class Page {
 
   void worstPixels(const SceneGrade& s) {
     if (s.comparison.worst.empty()) return;
-    out_ << "<table class=\"worst\"><caption>worst pixels (row 0 at the top)</caption><tr><th>x, y</th><th>error</th>"
-            "<th>yours (0-255)</th><th>reference</th></tr>\n";
+    out_ << "<table class=\"worst\"><caption>worst pixels (row 0 at the top)</caption><tr><th>x, y</th><th>"
+         << (s.comparison.perceptual ? "&Delta;E (CIEDE2000)" : "error") << "</th><th>yours (0-255)</th><th>reference</th></tr>\n";
     for (const auto& p : s.comparison.worst)
       out_ << "<tr><td>" << p.x << ", " << p.y << "</td><td>" << p.error << "</td><td>" << swatch(p.actual)
            << byteColour(p.actual) << "</td><td>" << swatch(p.expected) << byteColour(p.expected) << "</td></tr>\n";
@@ -320,6 +320,13 @@ class Page {
     const Tolerance& t = s.tolerance;
     out_ << "<dl class=\"metrics\"><dt>render time</dt><dd>" << num(s.render_ms, 1) << " ms"
          << (s.reference_render_ms > 0 ? " (the reference: " + num(s.reference_render_ms, 1) + " ms)" : "") << "</dd>";
+    if (c.perceptual && t.delta_e) {  // a look (docs/grading.md, "Looks")
+      out_ << "<dt>CIEDE2000</dt><dd>mean " << num(c.delta_e_mean) << ", 95th percentile " << num(c.delta_e_p95)
+           << ", max " << num(c.delta_e_max) << " over the object's " << c.object_pixels << " pixels</dd><dt>tolerance</dt><dd>mean &le; "
+           << num(t.delta_e->mean) << ", 95th percentile &le; " << num(t.delta_e->p95)
+           << (t.why.empty() ? "" : " &mdash; " + esc(t.why)) << "</dd></dl>\n";
+      return;
+    }
     if (c.width > 0)
       out_ << "<dt>max error</dt><dd>" << num(c.max_error, 0) << "/255 (" << c.matched_max_error << " after &plusmn;"
            << t.position_tolerance << " px)</dd><dt>RMSE</dt><dd>" << num(c.rmse) << " (" << num(c.matched_rmse)
