@@ -168,7 +168,12 @@ if(TARGET shadelab_solutions)
     "${PROJECT_SOURCE_DIR}/exercises/01_color/color.cpp"
     "${PROJECT_SOURCE_DIR}/exercises/03_texture/texture.cpp"
     "${PROJECT_SOURCE_DIR}/exercises/04_fog/fog.cpp")
-  add_dependencies(cli_tests shade_only specular_overflow looks_swapped variant_lighting
+  # ... and with materials outside its contract.
+  shadelab_add_implementation(looks_out_of_range "${_test_modules}/looks_out_of_range.cpp"
+    "${PROJECT_SOURCE_DIR}/exercises/01_color/color.cpp"
+    "${PROJECT_SOURCE_DIR}/exercises/03_texture/texture.cpp"
+    "${PROJECT_SOURCE_DIR}/exercises/04_fog/fog.cpp")
+  add_dependencies(cli_tests shade_only specular_overflow looks_swapped looks_out_of_range variant_lighting
     variant_double variant_fma variant_vectors variant_color variant_texture variant_fog)
 endif()
 add_dependencies(cli_tests shadelab hostile_color hostile_units)

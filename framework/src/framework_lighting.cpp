@@ -2,6 +2,7 @@
 #include "framework_lighting.h"
 
 #include "mesh_submit.h"
+#include "scene_reader.h"
 #include "shadelab/scene_names.h"
 #include "shadelab/student_error.h"
 
@@ -21,10 +22,10 @@ std::string contractBreach(const Material& m) {
   for (const auto& [name, c] : colours)
     for (int i = 0; i < 4; ++i)
       if (!((*c)[i] >= 0 && (*c)[i] <= 1))
-        return std::string(name) + " component " + std::to_string(i) + " is " + std::to_string((*c)[i]) +
+        return std::string(name) + " component " + std::to_string(i) + " is " + shortNumber((*c)[i]) +
                "; colours are in [0, 1]";
   if (!(m.shininess >= 0 && m.shininess <= 128))
-    return "shininess is " + std::to_string(m.shininess) + "; GL accepts [0, 128] (glMaterialf refuses the rest)";
+    return "shininess is " + shortNumber(m.shininess) + "; GL accepts [0, 128] (glMaterialf refuses the rest)";
   return "";
 }
 

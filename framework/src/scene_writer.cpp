@@ -183,7 +183,8 @@ Json object(const Object& o, const Paths& paths) {
   const Object fallback;
   Json out = {{"mesh", mesh(o.mesh_spec, paths)}};
   if (Json t = transform(o.transform); !t.empty()) out["transform"] = std::move(t);
-  if (Json m = material(o.material); !m.empty()) out["material"] = std::move(m);
+  // A look's material is the student's lookMaterial, never the scene's.
+  if (Json m = material(o.material); !m.empty() && !o.look) out["material"] = std::move(m);
   unlessDefault(out, "color", o.color, fallback.color, color);
   if (o.vertex_colors == VertexColors::Floats) {
     Json& list = out["colors"] = Json::array();

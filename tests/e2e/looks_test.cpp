@@ -62,6 +62,28 @@ TEST(Looks, TheWrongKindOfMaterialFailsEveryLookWithAHint) {
   }
 }
 
+// A material outside EX2.18's contract is the student's error, named, on its
+// own look's scene: GL would refuse shininess 200 and read a NaN as anything.
+TEST(Looks, AMaterialOutsideTheContractIsAnErrorNamingTheLookAndTheValue) {
+  if (!haveSolutions()) GTEST_SKIP() << "no solutions/ (student kit)";
+  const nlohmann::json results = gradeLooks("looks_out_of_range", tempDir("looks-out-of-range"));
+  const std::map<std::string, std::string> expected = {
+      {"02_lighting/look_gold_gl", "for gold a material whose diffuse component 1 is nan"},
+      {"02_lighting/look_silver_gl", "for silver a material whose shininess is 200"},
+      {"02_lighting/look_red_plastic_gl", "for red_plastic a material whose specular component 0 is 1.5"},
+      {"02_lighting/look_white_plastic_gl", "for white_plastic a material whose ambient component 0 is -0.1"},
+      {"02_lighting/look_clay_gl", "for clay a material whose emission component 2 is inf"}};
+  ASSERT_EQ(results["scenes"].size(), 6u);
+  for (const auto& scene : results["scenes"]) {
+    const std::string id = scene["id"], message = scene["message"];
+    EXPECT_EQ(scene["status"], "error") << id << ": " << message;
+    EXPECT_EQ(scene["points"], 0) << id;
+    EXPECT_NE(message.find("EX2.18 lookMaterial returned"), std::string::npos) << id << ": " << message;
+    if (const auto it = expected.find(id); it != expected.end())
+      EXPECT_NE(message.find(it->second), std::string::npos) << id << ": " << message;
+  }
+}
+
 // The look scenes are lit by the framework's calls (framework/src/
 // framework_lighting.cpp), not the student's EX2.11-EX2.15: given the same
 // material, they must draw exactly what the solutions' GL track draws.

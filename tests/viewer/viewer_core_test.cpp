@@ -129,6 +129,7 @@ TEST(ViewerSceneWriter, EveryPublicSceneRoundTripsWithEdits) {
     const Scene original = loadScene(entry.file);
     Scene edited = original;
     for (Object& o : edited.objects) {
+      if (o.look) continue;  // its material is the student's lookMaterial: the scene has none to edit
       o.material.shininess = std::min(128.0f, o.material.shininess + 7.5f);
       o.material.diffuse = Color4(0.1f, 0.7f, 0.3f, 0.9f);
     }
@@ -166,6 +167,7 @@ TEST(ViewerSceneWriter, EveryPublicSceneRoundTripsWithEdits) {
         EXPECT_EQ(back.objects[i].material.diffuse, edited.objects[i].material.diffuse);
         EXPECT_EQ(back.objects[i].material.ambient, edited.objects[i].material.ambient);
       }
+      EXPECT_EQ(back.objects[i].look, edited.objects[i].look);
       EXPECT_EQ(back.objects[i].mesh.positions, original.objects[i].mesh.positions);
       EXPECT_EQ(back.objects[i].mesh.colors, original.objects[i].mesh.colors);
       EXPECT_EQ(back.objects[i].texture.has_value(), original.objects[i].texture.has_value());
