@@ -184,7 +184,11 @@ Image renderGlPipeline(const GlApi& gl, const Scene& scene, const Implementation
   Framebuffer fb(gl, scene.width, scene.height, GL_RGBA8, 1);
   beginFrame(gl, scene);
   // Smooth is GL's default; only a flat scene needs the student's glShadeModel.
-  if (scene.shade_model == ex01::ShadeModel::Flat) impl.ex01().setShadeModel(ex01::ShadeModel::Flat);
+  // A look scene (EX2.18 alone) sets it with the framework's own call.
+  if (scene.shade_model == ex01::ShadeModel::Flat) {
+    if (usesLooks(scene)) gl.glShadeModel(GL_FLAT);
+    else impl.ex01().setShadeModel(ex01::ShadeModel::Flat);
+  }
   const Mat4 view = scene.camera.viewMatrix();
   const GLuint cube_map = scene.background_cube_map ? drawBackground(gl, scene, impl.ex03()) : 0;
   if (scene.fog) impl.ex04().setFog(*scene.fog);  // after the background: fog is for the objects

@@ -86,6 +86,9 @@ void SceneReader::checkLooks(const JsonNode& root, const Scene& scene) const {
   if (scene.pipeline != Pipeline::Gl)
     failAtKey(look, look.path + " is graded on the coefficients alone, lit by OpenGL itself through the "
                                 "framework's calls; give the scene \"pipeline\": \"gl\"");
+  for (const char* key : {"fog", "background_cube_map"})  // drawn by exercise 04's and 03's functions
+    if (auto n = member(root, key))
+      failAtKey(*n, std::string("a scene with a \"look\" grades EX2.18 alone; remove its \"") + key + "\"");
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const Object& o = scene.objects[i];
     const JsonNode object = element(objects, i);

@@ -546,6 +546,8 @@ TEST_F(SceneLoader, ReadsLooksAndRefusesWhatTheFrameworkCannotLightItself) {
   expectError(lit + "{\"mesh\": {\"kind\": \"sphere\"}, \"look\": \"gold\"},\n  {\"mesh\": {\"kind\": \"cube\"}, "
                     "\"normals\": \"face\"}]}",
               2, 41, {"mesh normals only"});
+  expectError(R"({"lights": [{}], "fog": {},
+  "objects": [{"mesh": {"kind": "sphere"}, "look": "clay"}]})", 1, 18, {"grades EX2.18 alone", "\"fog\""});
 }
 
 TEST_F(SceneLoader, RejectsBadJsonSyntax) {
