@@ -12,7 +12,7 @@ using namespace e2e;
 
 namespace {
 
-const std::string kLookScenes = " --held-out --scenes '02_lighting/look*' --timeout 20";
+const std::string kLookScenes = " --held-out --scenes '02_lighting/look*' '02_lighting/stiff_looks*' --timeout 20";
 
 nlohmann::json gradeLooks(const std::string& module, const fs::path& dir) {
   const CommandResult run =
@@ -30,7 +30,7 @@ TEST(Looks, ThreeDifferentGoodAnswersPassEveryLookWithoutAHint) {
   for (const char* module : {"variant_lighting", "variant_double", "variant_fma"}) {
     const fs::path dir = tempDir(std::string("looks-") + module);
     const nlohmann::json results = gradeLooks(module, dir);
-    ASSERT_EQ(results["scenes"].size(), 6u) << module << ": five public looks and the held-out line-up";
+    ASSERT_EQ(results["scenes"].size(), 7u) << module << ": five public looks, the held-out line-up and the stiff coarse one";
     for (const auto& scene : results["scenes"]) {
       EXPECT_EQ(scene["status"], "pass") << module << ": " << scene["id"] << ": " << scene["message"]
                                          << " " << scene["metrics"]["reason"];
@@ -49,7 +49,7 @@ TEST(Looks, TheWrongKindOfMaterialFailsEveryLookWithAHint) {
       {"02_lighting/look_red_plastic_gl", "red_plastic: specular (0.55, 0.05, 0.04) is coloured"},
       {"02_lighting/look_white_plastic_gl", "white_plastic: specular is 0"},
       {"02_lighting/look_clay_gl", "clay: specular (0.35, 0.35, 0.35); clay has no highlight"}};
-  ASSERT_EQ(results["scenes"].size(), 6u);
+  ASSERT_EQ(results["scenes"].size(), 7u);
   for (const auto& scene : results["scenes"]) {
     const std::string id = scene["id"];
     EXPECT_EQ(scene["status"], "fail") << id << ": " << scene["metrics"]["reason"];
@@ -57,7 +57,7 @@ TEST(Looks, TheWrongKindOfMaterialFailsEveryLookWithAHint) {
     const std::string hints = scene["hints"].dump();
     if (const auto it = expected_hint.find(id); it != expected_hint.end())
       EXPECT_NE(hints.find(it->second), std::string::npos) << id << " should hint \"" << it->second << "\": " << hints;
-    else  // the line-up holds all five
+    else  // the line-ups hold all five
       EXPECT_EQ(scene["hints"].size(), 8u) << id << ": " << hints;
   }
 }
@@ -73,7 +73,7 @@ TEST(Looks, AMaterialOutsideTheContractIsAnErrorNamingTheLookAndTheValue) {
       {"02_lighting/look_red_plastic_gl", "for red_plastic a material whose specular component 0 is 1.5"},
       {"02_lighting/look_white_plastic_gl", "for white_plastic a material whose ambient component 0 is -0.1"},
       {"02_lighting/look_clay_gl", "for clay a material whose emission component 2 is inf"}};
-  ASSERT_EQ(results["scenes"].size(), 6u);
+  ASSERT_EQ(results["scenes"].size(), 7u);
   for (const auto& scene : results["scenes"]) {
     const std::string id = scene["id"], message = scene["message"];
     EXPECT_EQ(scene["status"], "error") << id << ": " << message;
