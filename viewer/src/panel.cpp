@@ -94,7 +94,7 @@ void scoreSection(const ViewerState& state) {
   if (shown.comparison) {
     const auto& t = grading.tolerance;
     if (shown.comparison->passed) ImGui::TextColored(kGreen, "PASS  %g/%g pt", grading.points, grading.points);
-    else ImGui::TextColored(kRed, "FAIL  0/%g pt", grading.points);
+    else ImGui::TextColored(kRed, "FAIL  %.2g/%g pt", shown.comparison->credit * grading.points, grading.points);
     if (shown.comparison->perceptual)  // a look: the perceptual bound's words (docs/grading.md, "Looks")
       ImGui::TextWrapped("%s", shown.comparison->reason.c_str());
     else
