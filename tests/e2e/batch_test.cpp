@@ -258,7 +258,8 @@ TEST(Batch, KilledAtARandomMomentAndRerunGivesTheSameGradebook) {
 
 TEST(Batch, ShardsSplitTheClassAndMergeIntoOneGradebook) {
   const fs::path dir = tempDir("batch-shards"), subs = dir / "submissions";
-  for (const char* id : {"a", "b", "c", "d", "e"}) solutionsCopy(subs / id);
+  // Four students in three shards (by a hash of the id: a shard may hold several, or none).
+  for (const char* id : {"a", "b", "c", "d"}) solutionsCopy(subs / id);
   const std::string args = " --no-unit-tests --scenes 01_color/parallelogram --jobs 1";
   std::set<std::string> seen;
   for (int i = 1; i <= 3; ++i) {
@@ -268,7 +269,7 @@ TEST(Batch, ShardsSplitTheClassAndMergeIntoOneGradebook) {
               0);
     for (const auto& [id, row] : gradebook(out)) EXPECT_TRUE(seen.insert(id).second) << id << " graded in two shards";
   }
-  EXPECT_EQ(seen.size(), 5u) << "every student in exactly one shard";
+  EXPECT_EQ(seen.size(), 4u) << "every student in exactly one shard";
   const CommandResult merge = runShadelab("batch merge " + (dir / "shard1").string() + " " + (dir / "shard2").string() +
                                           " " + (dir / "shard3").string() + " --out " + (dir / "merged").string());
   ASSERT_EQ(merge.exit_code, 0) << merge.output;
