@@ -1,5 +1,7 @@
 #include "shadelab/grader/compare.h"
 
+#include "pixel_bytes.h"
+
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
@@ -21,14 +23,31 @@ const char* toString(Verdict verdict) {
   return "?";
 }
 
-namespace {
+namespace detail {
 
-// The images as the framebuffer stores them: 8 bits per channel.
 std::vector<std::uint8_t> toBytes(const Image& image) {
   std::vector<std::uint8_t> bytes(image.pixels.size());
   for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = toUnorm8(image.pixels[i]);
   return bytes;
 }
+
+std::array<std::uint8_t, 4> mostCommonPixel(const std::vector<std::uint8_t>& rgba) {
+  std::unordered_map<std::uint32_t, long> counts;
+  std::uint32_t mode = 0;
+  long mode_count = 0;
+  for (std::size_t i = 0; i + 3 < rgba.size(); i += 4) {
+    std::uint32_t key = 0;
+    for (int ch = 0; ch < 4; ++ch) key = key << 8 | rgba[i + ch];
+    if (const long n = ++counts[key]; n > mode_count) mode_count = n, mode = key;
+  }
+  return {std::uint8_t(mode >> 24), std::uint8_t(mode >> 16), std::uint8_t(mode >> 8), std::uint8_t(mode)};
+}
+
+}  // namespace detail
+
+namespace {
+
+using detail::toBytes;
 
 bool isFinite(const float* pixel) {
   return std::isfinite(pixel[0]) && std::isfinite(pixel[1]) && std::isfinite(pixel[2]) && std::isfinite(pixel[3]);
@@ -55,19 +74,10 @@ int nearestDistance(const std::vector<std::uint8_t>& from, const std::vector<std
 // Share of the reference's pixels that its most common colour does not match
 // within the threshold: what the best single-colour image would fail.
 double constantImageFraction(const std::vector<std::uint8_t>& expected, int threshold) {
-  std::unordered_map<std::uint32_t, long> counts;
   const std::size_t pixels = expected.size() / 4;
-  std::uint32_t mode = 0;
-  long mode_count = 0;
-  for (std::size_t i = 0; i < pixels; ++i) {
-    std::uint32_t key = 0;
-    for (int ch = 0; ch < 4; ++ch) key = key << 8 | expected[i * 4 + ch];
-    if (const long n = ++counts[key]; n > mode_count) mode_count = n, mode = key;
-  }
-  const std::uint8_t colour[4] = {std::uint8_t(mode >> 24), std::uint8_t(mode >> 16), std::uint8_t(mode >> 8),
-                                  std::uint8_t(mode)};
+  const auto colour = detail::mostCommonPixel(expected);
   long failing = 0;
-  for (std::size_t i = 0; i < pixels; ++i) failing += pixelDistance(&expected[i * 4], colour) > threshold;
+  for (std::size_t i = 0; i < pixels; ++i) failing += pixelDistance(&expected[i * 4], colour.data()) > threshold;
   return double(failing) / double(pixels);
 }
 

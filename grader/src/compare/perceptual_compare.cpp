@@ -1,37 +1,19 @@
 // The materials practical's comparison (docs/grading.md, "Looks"): many
 // different coefficients give a look, so the render is held to a perceptual
 // bound, not to the target's exact pixels. CIEDE2000 over the object's pixels:
-// those where either image is not the reference's most common colour (the
+// those where either image is not the reference's most common pixel (the
 // background; a pixel that is background in both differs by nothing).
+#include "pixel_bytes.h"
 #include "shadelab/grader/colour_difference.h"
 #include "shadelab/grader/compare.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <map>
-#include <tuple>
 
 namespace shadelab::grader {
 
 namespace {
-
-using Rgb = std::tuple<int, int, int>;
-
-Rgb rgbAt(const Image& image, int x, int y) {
-  const float* p = image.at(x, y);
-  return {toUnorm8(p[0]), toUnorm8(p[1]), toUnorm8(p[2])};
-}
-
-Rgb mostCommonColour(const Image& image) {
-  std::map<Rgb, long> counts;
-  Rgb mode{};
-  long best = 0;
-  for (int y = 0; y < image.height; ++y)
-    for (int x = 0; x < image.width; ++x)
-      if (const long n = ++counts[rgbAt(image, x, y)]; n > best) best = n, mode = rgbAt(image, x, y);
-  return mode;
-}
 
 // Full credit within the bound, none at 1.5 times it: the wrong kind of
 // material lies from 1.25 times the bound up (docs/grading.md, "Looks").
@@ -48,7 +30,11 @@ std::string number(double value) {
 void comparePerceptually(const Image& actual, const Image& expected, const DeltaEBound& bound, Comparison& c) {
   c.perceptual = true;
   const int w = expected.width, h = expected.height;
-  const Rgb background = mostCommonColour(expected);
+  const auto a = detail::toBytes(actual), e = detail::toBytes(expected);
+  const auto background = detail::mostCommonPixel(e);
+  const auto isBackground = [&](const std::vector<std::uint8_t>& bytes, std::size_t i) {
+    return std::equal(background.begin(), background.end(), bytes.begin() + long(i * 4));
+  };
   const std::vector<double> all = pixelColourDifferences(actual, expected);
   std::vector<double> object;
   std::vector<PixelDifference> worst;
@@ -56,7 +42,7 @@ void comparePerceptually(const Image& actual, const Image& expected, const Delta
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       const std::size_t i = std::size_t(y) * w + x;
-      if (rgbAt(actual, x, y) == background && rgbAt(expected, x, y) == background) continue;
+      if (isBackground(a, i) && isBackground(e, i)) continue;
       // NaN cannot reach here from an 8-bit framebuffer; counted as the worst anyway.
       const double d = std::isfinite(all[i]) ? all[i] : 100.0;
       object.push_back(d);
