@@ -22,6 +22,7 @@ add_library(shadelab_framework STATIC
   src/gbuffer.cpp
   src/pipeline_gl.cpp
   src/pipeline_phong.cpp
+  src/point_line_raster.cpp
   src/pipeline_gouraud.cpp
   src/mesh_submit.cpp
   src/lighting_setup.cpp
@@ -47,6 +48,7 @@ add_library(shadelab_framework STATIC
   src/json_reader.cpp
   src/scene_reader.cpp
   src/scene_objects.cpp
+  src/scene_primitives.cpp
   src/scene_lights.cpp
   src/scene_textures.cpp
   src/scene_writer.cpp)

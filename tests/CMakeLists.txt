@@ -62,6 +62,8 @@ shadelab_add_unit_test(ex01_unit_tests
   exercises/ex01_color/unorm8_to_float_test.cpp
   exercises/ex01_color/provoking_vertex_test.cpp
   exercises/ex01_color/interpolate_smooth_test.cpp
+  exercises/ex01_color/point_square_test.cpp
+  exercises/ex01_color/line_stipple_test.cpp
   exercises/ex01_color/gl_track_test.cpp)
 shadelab_add_unit_test(ex02_unit_tests
   exercises/ex02_lighting/reflect_test.cpp

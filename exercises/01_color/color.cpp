@@ -60,4 +60,46 @@ Color4 interpolateSmooth(const Color4& c0, const Color4& c1, const Color4& c2, c
   throw NotImplemented("EX1.8 interpolateSmooth");
 }
 
+void drawPoints(const Mesh& mesh, float size) {
+  // TODO(EX1.12): glPointSize(size); glBegin(GL_POINTS); a glVertex3f per position; glEnd().
+  (void)mesh;
+  (void)size;
+  throw NotImplemented("EX1.12 drawPoints");
+}
+
+void drawLines(const Mesh& mesh, const LineStyle& style) {
+  // TODO(EX1.13): glLineWidth; glEnable/glDisable(GL_LINE_STIPPLE) and glLineStipple;
+  // one glBegin(GL_LINES / GL_LINE_STRIP / GL_LINE_LOOP) with a glVertex3f per position.
+  (void)mesh;
+  (void)style;
+  throw NotImplemented("EX1.13 drawLines");
+}
+
+void setPolygonMode(PolygonMode mode) {
+  // TODO(EX1.14): glPolygonMode(GL_FRONT_AND_BACK, GL_FILL / GL_LINE / GL_POINT).
+  (void)mode;
+  throw NotImplemented("EX1.14 setPolygonMode");
+}
+
+PixelRect pointSquare(const Vec2& window, float size) {
+  // TODO(EX1.9): w = the rounded size (>= 1); the w x w block centred as the contract says.
+  (void)window;
+  (void)size;
+  throw NotImplemented("EX1.9 pointSquare");
+}
+
+bool stippleDraws(const LineStipple& stipple, int counter) {
+  // TODO(EX1.10): bit floor(counter / factor) mod 16 of the pattern.
+  (void)stipple;
+  (void)counter;
+  throw NotImplemented("EX1.10 stippleDraws");
+}
+
+PixelSpan wideLineSpan(float minor, float width) {
+  // TODO(EX1.11): w = the rounded width (>= 1), from floor(minor - (w - 1) / 2).
+  (void)minor;
+  (void)width;
+  throw NotImplemented("EX1.11 wideLineSpan");
+}
+
 }  // namespace shadelab::ex01

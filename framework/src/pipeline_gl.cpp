@@ -11,7 +11,22 @@
 namespace shadelab::detail {
 
 namespace {
+// Points and lines: the student's EX1.12 and EX1.13 draw them. A mesh's
+// polygons as lines or points: the student's EX1.14 sets the mode, and the
+// framework the size and draws, then fills again for the objects after it.
+void drawPointsOrLines(const GlApi& gl, const Ex01Table& ex, const Object& object) {
+  if (object.point_size) return ex.drawPoints(object.mesh, *object.point_size);
+  if (object.lines) return ex.drawLines(object.mesh, *object.lines);
+  gl.glPointSize(object.polygon_mode_size);
+  gl.glLineWidth(object.polygon_mode_size);
+  gl.glDisable(GL_LINE_STIPPLE);
+  ex.setPolygonMode(object.polygon_mode);
+  submitMesh(gl, object.mesh);
+  gl.glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+}
+
 void drawObject(const GlApi& gl, const Ex01Table& ex, const Object& object) {
+  if (drawsPointsOrLines(object)) return drawPointsOrLines(gl, ex, object);
   switch (object.draw) {
     case GlDraw::Parallelogram: {
       const float rgb[3] = {object.color.r, object.color.g, object.color.b};

@@ -4,6 +4,7 @@
 #include "lighting_setup.h"
 #include "texture_setup.h"
 #include "pipelines.h"
+#include "point_line_raster.h"
 #include "shadelab/student_error.h"
 #include "shadelab/texture_images.h"
 
@@ -171,6 +172,7 @@ struct PixelShader {
 }  // namespace
 
 Image renderPhongPipeline(const GlApi& gl, const Scene& original, const Implementation& impl) {
+  if (usesPointsOrLines(original)) return rasterizePointsAndLines(original, impl.ex01());  // no triangles to shade
   Scene scene = original.lighting ? withStudentNormals(original, impl.ex02()) : original;
   const Mat4 view = scene.camera.viewMatrix();
   const GeneratedTexcoords generated = generateTexcoords(scene, view, impl.ex03());

@@ -29,7 +29,7 @@ namespace fs = std::filesystem;
 Object SceneReader::parseObject(const JsonNode& node) const {
   expectObject(node, "{\"mesh\": {\"kind\": \"cube\"}, \"color\": [1, 0, 0]}");
   checkKeys(node, {"mesh", "transform", "material", "color", "colors", "colors_ub", "draw", "normals", "texture",
-                   "texcoords", "color_material", "look"});
+                   "texcoords", "color_material", "look", "points", "lines", "polygon_mode"});
   Object object;
   if (auto n = member(node, "texture")) object.texture = parseTexture(*n);
   if (auto n = member(node, "normals")) object.normals = choice(*n, scene_names::kNormals);
@@ -69,6 +69,7 @@ Object SceneReader::parseObject(const JsonNode& node) const {
     fail(*member(node, "texture"), name(node) + " has a texture but its mesh (" + object.mesh_description +
                                        ") has no texture coordinates");
   if (texGen(object) != TexGenMode::None) checkObjectTexGen(node, object);
+  parsePointsAndLines(node, object);
   return object;
 }
 
@@ -236,6 +237,10 @@ std::string SceneReader::parseMesh(const JsonNode& node, Object& object) const {
         mesh = meshes::torus(spec.major_radius, spec.minor_radius, spec.rings, spec.sides);
         break;
       }
+      case Kind::Vertices:
+        mesh = parseVertices(node, spec);
+        description = "vertices " + std::to_string(mesh.positions.size());
+        break;
       case Kind::Obj: {
         checkKeys(node, {"kind", "file"}, context);
         required("file", "the OBJ file's path, relative to the scene file's folder");

@@ -138,7 +138,7 @@ Scene SceneReader::load() const {
   scene.lighting = lights.has_value();
   if (auto n = member(root, "lighting")) scene.lighting = boolean(*n);
   if (auto n = member(root, "fog")) scene.fog = parseFog(*n);
-  if (scene.pipeline == Pipeline::Gouraud && !scene.lighting && !scene.fog) {
+  if (scene.pipeline == Pipeline::Gouraud && !scene.lighting && !scene.fog && !usesPointsOrLines(scene)) {
     fail(*member(root, "pipeline"),
          "the gouraud pipeline shades every vertex with your shade() (exercise 02) or fogs it with your fog "
          "functions (exercise 04), so the scene needs \"lights\" or \"fog\"; an unlit scene without fog uses "
@@ -149,6 +149,7 @@ Scene SceneReader::load() const {
   checkColorMaterial(root, scene);
   checkTexGen(root, scene);
   checkLooks(root, scene);
+  checkPointsAndLines(root, scene);
   return scene;
 }
 

@@ -6,11 +6,13 @@
 //   scene_objects.cpp   objects: meshes, transforms, vertex colors, texcoords
 //   scene_lights.cpp    materials, lights, the light model
 //   scene_textures.cpp  textures, texture images, the cube-map background
+//   scene_primitives.cpp  points, lines and polygon modes
 // "grading" is kept as written, for the grader (shadelab/grader/tolerance.h).
 // The enum names are in shadelab/scene_names.h.
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 
 #include "shadelab/json_reader.h"
@@ -71,6 +73,12 @@ class SceneReader : public JsonReader {
   void checkColorMaterial(const JsonNode& root, const Scene& scene) const;
   void checkTexGen(const JsonNode& root, const Scene& scene) const;
   void checkLooks(const JsonNode& root, const Scene& scene) const;
+  // Points and lines (scene_primitives.cpp).
+  Mesh parseVertices(const JsonNode& node, MeshSpec& spec) const;
+  void parsePointsAndLines(const JsonNode& node, Object& object) const;
+  float pixelSize(const JsonNode& node) const;
+  std::uint16_t stipplePattern(const JsonNode& node) const;
+  void checkPointsAndLines(const JsonNode& root, const Scene& scene) const;
 
   mutable std::size_t vertices_ = 0, texels_ = 0;
 };

@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 #include <system_error>
@@ -119,8 +120,30 @@ Json mesh(const MeshSpec& m, const Paths& paths) {
       out["sides"] = m.sides;
       break;
     case Kind::Obj: out["file"] = paths.obj(m.file); break;
+    case Kind::Vertices: {
+      Json& list = out["positions"] = Json::array();
+      for (const Vec3& p : m.positions) list.push_back(vec3(p));
+      break;
+    }
   }
   return out;
+}
+
+// "points", "lines" and "polygon_mode", where the object has them.
+void pointsAndLines(const Object& o, Json& out) {
+  if (o.point_size) out["points"] = {{"size", number(*o.point_size)}};
+  if (o.lines) {
+    Json& lines = out["lines"] = {{"kind", name(names::kLineKinds, o.lines->kind)}, {"width", number(o.lines->width)}};
+    if (o.lines->stippled) {
+      char pattern[8];
+      std::snprintf(pattern, sizeof pattern, "0x%04X", unsigned(o.lines->stipple.pattern));
+      lines["stipple"] = {{"factor", o.lines->stipple.factor}, {"pattern", pattern}};
+    }
+  }
+  if (o.polygon_mode != ex01::PolygonMode::Fill)
+    out["polygon_mode"] = {{"mode", name(names::kPolygonModes, o.polygon_mode)},
+                           {o.polygon_mode == ex01::PolygonMode::Point ? "size" : "width",
+                            number(o.polygon_mode_size)}};
 }
 
 Json transform(const Transform& t) {
@@ -204,6 +227,7 @@ Json object(const Object& o, const Paths& paths) {
   } else if (o.texcoord_scale != fallback.texcoord_scale || o.texcoord_offset != fallback.texcoord_offset) {
     out["texcoords"] = {{"scale", vec2(o.texcoord_scale)}, {"offset", vec2(o.texcoord_offset)}};
   }
+  pointsAndLines(o, out);
   return out;
 }
 

@@ -3,6 +3,7 @@
 
 #include <GL/gl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string_view>
 
@@ -90,6 +91,68 @@ int provokingVertex(PrimitiveKind kind, int vertexCount) {
 Color4 interpolateSmooth(const Color4& c0, const Color4& c1, const Color4& c2, const Vec3& weights) {
   if (mistake("InterpolateWeightsRotated")) return weights.y * c0 + weights.z * c1 + weights.x * c2;
   return weights.x * c0 + weights.y * c1 + weights.z * c2;
+}
+
+void drawPoints(const Mesh& mesh, float size) {
+  glPointSize(size);
+  glBegin(GL_POINTS);
+  for (const Vec3& p : mesh.positions) glVertex3f(p.x, p.y, p.z);
+  glEnd();
+}
+
+void drawLines(const Mesh& mesh, const LineStyle& style) {
+  glLineWidth(style.width);
+  if (style.stippled) {
+    glEnable(GL_LINE_STIPPLE);
+    glLineStipple(style.stipple.factor, style.stipple.pattern);
+  } else if (!mistake("StippleNeverDisabled")) {
+    glDisable(GL_LINE_STIPPLE);
+  }
+  const GLenum mode = style.kind == LineKind::LineStrip  ? GL_LINE_STRIP
+                      : style.kind == LineKind::LineLoop ? GL_LINE_LOOP
+                                                         : GL_LINES;
+  glBegin(mode);
+  for (const Vec3& p : mesh.positions) glVertex3f(p.x, p.y, p.z);
+  glEnd();
+}
+
+void setPolygonMode(PolygonMode mode) {
+  glPolygonMode(GL_FRONT_AND_BACK, mode == PolygonMode::Line    ? GL_LINE
+                                   : mode == PolygonMode::Point ? GL_POINT
+                                                                : GL_FILL);
+}
+
+namespace {
+// The rasterised size: nearest integer, at least 1. GL leaves halves open;
+// Mesa rounds a point's down and a line's up (docs/gl-numerics.md §8), and so
+// do these, so the math track draws what GL draws.
+int pointWidth(float size) { return std::max(1, static_cast<int>(std::ceil(size - 0.5f))); }
+int lineWidth(float width) { return std::max(1, static_cast<int>(std::floor(width + 0.5f))); }
+
+// Where a run of w pixels around window coordinate c starts.
+int blockStart(float c, int w) {
+  if (w % 2 == 1 || mistake("PointEvenSizeCentredAsOdd"))
+    return static_cast<int>(std::floor(c)) - (w - 1) / 2;  // centred on c's pixel
+  return static_cast<int>(std::floor(c + 0.5f)) - w / 2;   // centred on the nearest pixel corner
+}
+}  // namespace
+
+PixelRect pointSquare(const Vec2& window, float size) {
+  const int w = pointWidth(size);
+  const int x0 = blockStart(window.x, w), y0 = blockStart(window.y, w);
+  return {x0, y0, x0 + w, y0 + w};
+}
+
+bool stippleDraws(const LineStipple& stipple, int counter) {
+  int bit = (counter / stipple.factor) % 16;
+  if (mistake("StippleBitsReversed")) bit = 15 - bit;  // read from the pattern's top bit, as it is written
+  return (stipple.pattern >> bit) & 1u;
+}
+
+PixelSpan wideLineSpan(float minor, float width) {
+  const int w = lineWidth(width);
+  if (mistake("WideLineSpanAboveTheLine")) return {static_cast<int>(std::floor(minor)), w};
+  return {static_cast<int>(std::floor(minor - 0.5f * static_cast<float>(w - 1))), w};
 }
 
 }  // namespace shadelab::ex01

@@ -32,7 +32,8 @@ namespace shadelab {
   X(glDeleteBuffers) X(glGenVertexArrays) X(glBindVertexArray) X(glDeleteVertexArrays)    \
   X(glVertexAttribPointer) X(glEnableVertexAttribArray) X(glDrawArrays)                 \
   X(glGenTextures) X(glBindTexture) X(glTexParameteri) X(glTexParameterfv) X(glTexImage2D)                 \
-  X(glLightfv) X(glLightf) X(glLightModelfv) X(glLightModeli) X(glMaterialfv) X(glMaterialf)
+  X(glLightfv) X(glLightf) X(glLightModelfv) X(glLightModeli) X(glMaterialfv) X(glMaterialf)   \
+  X(glPointSize) X(glLineWidth) X(glPolygonMode)
 
 struct GlApi {
 #define SHADELAB_GL_MEMBER(name) decltype(&::name) name = nullptr;

@@ -70,7 +70,7 @@ enum class NormalSource {
 
 // Where an object's mesh comes from, as the scene file says (the writer writes it back).
 struct MeshSpec {
-  enum class Kind { Parallelogram, Triangle, Quad, Polygon, Cube, Sphere, Plane, Torus, Obj };
+  enum class Kind { Parallelogram, Triangle, Quad, Polygon, Cube, Sphere, Plane, Torus, Obj, Vertices };
   Kind kind = Kind::Parallelogram;
   int sides = 16;                   // polygon (required there), torus
   int stacks = 16, slices = 32;     // sphere
@@ -78,6 +78,7 @@ struct MeshSpec {
   float major_radius = 1, minor_radius = 0.25f;
   int rings = 32;                   // torus
   std::string file;                 // obj: relative to the scene file's folder
+  std::vector<Vec3> positions;      // vertices: the points or line vertices, as written
 };
 
 // Where a texture image comes from: a file or a generator with its parameters.
@@ -149,7 +150,21 @@ struct Object {
   // The viewer's sliders on a look (never read from a file): this material is
   // drawn instead of asking lookMaterial.
   std::optional<Material> look_trial;
+  // "points" / "lines": the mesh's vertices (a "vertices" mesh) drawn as points
+  // of this size or as lines of this style (EX1.9-EX1.13), not as triangles.
+  std::optional<float> point_size;
+  std::optional<ex01::LineStyle> lines;
+  // "polygon_mode": the mesh's polygons drawn as their edges or vertices
+  // (EX1.14), with this line width or point size.
+  ex01::PolygonMode polygon_mode = ex01::PolygonMode::Fill;
+  float polygon_mode_size = 1;
 };
+
+// Whether an object is drawn as points or lines (its own or its polygons'):
+// then the phong pipeline rasterises it on the CPU with EX1.9-EX1.11.
+inline bool drawsPointsOrLines(const Object& object) {
+  return object.point_size || object.lines || object.polygon_mode != ex01::PolygonMode::Fill;
+}
 
 // The texture coordinate generation GL does for an object (None unless generated).
 inline TexGenMode texGen(const Object& object) {
@@ -179,6 +194,9 @@ bool usesColorMaterial(const Scene& scene);
 // Whether any object has a "look": then the gl pipeline sets the lights and
 // materials with the framework's own GL calls, so the scene grades EX2.18 alone.
 bool usesLooks(const Scene& scene);
+// Whether any object is drawn as points or lines (docs/scenes.md, "Points and
+// lines"): then every object is, the scene is unlit and untextured.
+bool usesPointsOrLines(const Scene& scene);
 
 struct Scene {
   std::filesystem::path file;   // the JSON file it was loaded from

@@ -45,7 +45,11 @@ inline constexpr EnumName<MeshSpec::Kind> kMeshKinds[] = {
     {"quad", MeshSpec::Kind::Quad},                   {"polygon", MeshSpec::Kind::Polygon},
     {"cube", MeshSpec::Kind::Cube},                   {"sphere", MeshSpec::Kind::Sphere},
     {"plane", MeshSpec::Kind::Plane},                 {"torus", MeshSpec::Kind::Torus},
-    {"obj", MeshSpec::Kind::Obj}};
+    {"obj", MeshSpec::Kind::Obj},                     {"vertices", MeshSpec::Kind::Vertices}};
+inline constexpr EnumName<ex01::LineKind> kLineKinds[] = {
+    {"lines", ex01::LineKind::Lines}, {"strip", ex01::LineKind::LineStrip}, {"loop", ex01::LineKind::LineLoop}};
+inline constexpr EnumName<ex01::PolygonMode> kPolygonModes[] = {
+    {"fill", ex01::PolygonMode::Fill}, {"line", ex01::PolygonMode::Line}, {"point", ex01::PolygonMode::Point}};
 inline constexpr EnumName<LightKind> kLightKinds[] = {
     {"directional", LightKind::Directional}, {"point", LightKind::Point}, {"spot", LightKind::Spot}};
 inline constexpr EnumName<TextureImageSpec::Source> kImageGenerators[] = {

@@ -265,7 +265,11 @@ struct Proxy<Exercise, Index, R (*)(A...), T> {
       const std::string reply = connection().call(w.str());
       try {
         wire::Reader r(reply.data(), reply.size());
-        for (std::size_t i = 0; i < n; ++i) wire::get(r, results.emplace_back());
+        for (std::size_t i = 0; i < n; ++i) {
+          R result{};  // not results.emplace_back(): std::vector<bool> hands out proxies
+          wire::get(r, result);
+          results.push_back(result);
+        }
         r.expectEnd();
       } catch (const wire::DecodeError& e) {
         connection().fail(Why::Malformed, std::string("the student's code sent a malformed reply: ") + e.what());
