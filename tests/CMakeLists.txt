@@ -200,6 +200,7 @@ endif()
 
 shadelab_add_test(oracle_tests
   oracle/ex01_oracle_test.cpp
+  oracle/ex01_points_lines_oracle_test.cpp
   oracle/ex02_oracle_test.cpp
   oracle/ex03_oracle_test.cpp
   oracle/ex04_oracle_test.cpp

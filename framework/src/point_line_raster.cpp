@@ -175,7 +175,10 @@ class Rasteriser {
     const Vec2 from = a.xy + t0 * (b.xy - a.xy), to = a.xy + t1 * (b.xy - a.xy);
     const bool x_major = std::fabs(b.xy.x - a.xy.x) >= std::fabs(b.xy.y - a.xy.y);
     for (const LineFragment& f : diamondExitFragments(from, to)) {
-      const ex01::PixelSpan span = ex_.wideLineSpan(static_cast<float>(f.minor), width);
+      // Any width under 1.5 is one pixel, the fragment itself: a one-pixel line
+      // asks nothing of EX1.11, so a stipple scene grades EX1.10 alone.
+      const ex01::PixelSpan span = width < 1.5f ? ex01::PixelSpan{x_major ? f.y : f.x, 1}
+                                                : ex_.wideLineSpan(static_cast<float>(f.minor), width);
       const float z = a.z + (t0 + float(f.t) * (t1 - t0)) * (b.z - a.z);
       const long long end = static_cast<long long>(span.first) + std::max(span.count, 0);
       const int last = static_cast<int>(std::clamp<long long>(end, std::numeric_limits<int>::min(),

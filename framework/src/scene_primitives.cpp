@@ -3,6 +3,7 @@
 // "vertices" mesh drawn as "points" or "lines", a mesh's "polygon_mode", and
 // what a scene holding them may hold besides.
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 #include "scene_reader.h"
@@ -29,6 +30,11 @@ float SceneReader::pixelSize(const JsonNode& node) const {
   const float size = floating(node);
   if (!(size > 0) || size > kMaxPixelSize)
     fail(node, node.path + " must be in " + kSizeRule + "; got " + shown(*node));
+  // GL rounds a size to the nearest integer and leaves halves open (Mesa rounds
+  // a point's down and a line's up): correct code may go either way there.
+  if (size - std::floor(size) == 0.5f)
+    fail(node, node.path + " is " + shown(*node) + ", halfway between two pixel sizes, which GL may round "
+                           "either way; give " + shortNumber(size - 0.1f) + " or " + shortNumber(size + 0.1f));
   return size;
 }
 

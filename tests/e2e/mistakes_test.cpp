@@ -231,6 +231,51 @@ TEST(Mistakes, WrongProvokingVertexFailsOnlyFlatTrianglesAndQuadsInCpp) {
   });
 }
 
+// Points and lines drawn by the C++ track (phong) or by GL, and what they hold.
+bool pointsOrLinesIn(const shadelab::Scene& s, shadelab::Pipeline pipeline,
+                     const std::function<bool(const shadelab::Object&)>& has) {
+  return s.pipeline == pipeline && any(s, has);
+}
+int roundedPointSize(float size) { return std::max(1, static_cast<int>(std::ceil(size - 0.5f))); }
+
+TEST(Mistakes, PointEvenSizeCentredAsOddFailsOnlyCppScenesWithEvenPoints) {
+  expectFailsExactlyWhere("PointEvenSizeCentredAsOdd", [](const shadelab::Scene& s) {
+    return pointsOrLinesIn(s, shadelab::Pipeline::Phong, [](const shadelab::Object& o) {
+      const bool point_mode = o.polygon_mode == shadelab::ex01::PolygonMode::Point;
+      return (o.point_size && roundedPointSize(*o.point_size) % 2 == 0) ||
+             (point_mode && roundedPointSize(o.polygon_mode_size) % 2 == 0);
+    });
+  });
+}
+
+TEST(Mistakes, StippleBitsReversedFailsOnlyCppStippledScenes) {
+  expectFailsExactlyWhere("StippleBitsReversed", [](const shadelab::Scene& s) {
+    return pointsOrLinesIn(s, shadelab::Pipeline::Phong, [](const shadelab::Object& o) { return o.lines && o.lines->stippled; });
+  });
+}
+
+TEST(Mistakes, WideLineSpanAboveTheLineFailsOnlyCppScenesWithWideLines) {
+  expectFailsExactlyWhere("WideLineSpanAboveTheLine", [](const shadelab::Scene& s) {
+    return pointsOrLinesIn(s, shadelab::Pipeline::Phong, [](const shadelab::Object& o) {
+      return (o.lines && o.lines->width >= 1.5f) ||
+             (o.polygon_mode == shadelab::ex01::PolygonMode::Line && o.polygon_mode_size >= 1.5f);
+    });
+  });
+}
+
+// Only where a solid line follows a stippled one does the stipple left on show.
+TEST(Mistakes, StippleNeverDisabledFailsOnlyGlScenesWithASolidLineAfterAStippledOne) {
+  expectFailsExactlyWhere("StippleNeverDisabled", [](const shadelab::Scene& s) {
+    if (s.pipeline != shadelab::Pipeline::Gl) return false;
+    bool stippled = false;
+    for (const auto& o : s.objects) {
+      if (o.lines && !o.lines->stippled && stippled) return true;
+      if (o.lines && o.lines->stippled) stippled = true;
+    }
+    return false;
+  });
+}
+
 TEST(Mistakes, FlippedVFailsOnlyCppTexturedScenes) {
   expectFailsExactlyWhere("FlippedV", [](const shadelab::Scene& s) {
     return samplesInCpp(s, [](const auto&) { return true; });

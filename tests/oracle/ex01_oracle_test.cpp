@@ -13,10 +13,11 @@
 using namespace shadelab;
 
 namespace {
-// The lecture's parallelogram is drawn by fixed code, so it has no per-pixel twin.
+// The lecture's parallelogram is drawn by fixed code, so it has no per-pixel
+// twin; points and lines have their own oracle (ex01_points_lines_oracle_test.cpp).
 bool drawsColoredMeshes(const Scene& s) {
-  return std::all_of(s.objects.begin(), s.objects.end(),
-                     [](const Object& o) { return o.draw != GlDraw::Parallelogram; });
+  return !usesPointsOrLines(s) && std::all_of(s.objects.begin(), s.objects.end(),
+                                              [](const Object& o) { return o.draw != GlDraw::Parallelogram; });
 }
 }  // namespace
 
