@@ -11,6 +11,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace shadelab {
@@ -84,6 +85,18 @@ void compareObjects(Differences& d, const std::string& at, const Object& a, cons
   d.field(at + ".texcoord_scale", a.texcoord_scale, b.texcoord_scale);
   d.field(at + ".texcoord_offset", a.texcoord_offset, b.texcoord_offset);
   d.field(at + ".color_material", a.color_material, b.color_material);
+  d.field(at + ".mesh.positions", ma.positions, mb.positions);
+  d.field(at + ".point_size", a.point_size, b.point_size);
+  d.field(at + ".lines", a.lines.has_value(), b.lines.has_value());
+  if (a.lines && b.lines) {
+    const ex01::LineStyle &la = *a.lines, &lb = *b.lines;
+    d.field(at + ".lines.kind", la.kind, lb.kind);
+    d.field(at + ".lines.width", la.width, lb.width);
+    d.field(at + ".lines.stipple", std::tuple(la.stippled, la.stipple.factor, la.stipple.pattern),
+            std::tuple(lb.stippled, lb.stipple.factor, lb.stipple.pattern));
+  }
+  d.field(at + ".polygon_mode", std::pair(a.polygon_mode, a.polygon_mode_size),
+          std::pair(b.polygon_mode, b.polygon_mode_size));
   d.field(at + ".texture", a.texture.has_value(), b.texture.has_value());
   if (!a.texture || !b.texture) return;
   const TextureSpec &ta = *a.texture, &tb = *b.texture;
@@ -330,6 +343,30 @@ TEST_F(SceneRoundTripFiles, GeneratedTexcoordsLoadBackTheSame) {
   Scene changed = first;
   changed.objects[1].texcoords_from = TexcoordSource::ReflectionMap;
   EXPECT_EQ(joined(differences(first, changed)), "objects[1].texcoords_from");
+}
+
+// Points and lines need a scene of their own (unlit, nothing filled), so they are not in kEveryKey.
+TEST_F(SceneRoundTripFiles, PointsLinesAndPolygonModesLoadBackTheSame) {
+  const Scene first = loadScene(write("points_lines.json", R"({"pipeline": "phong", "objects": [
+      {"mesh": {"kind": "vertices", "positions": [[0.25, 0.5], [0.5, -0.75, 0.125]]}, "points": {"size": 3.25},
+       "color": [1, 0, 0]},
+      {"mesh": {"kind": "vertices", "positions": [[0, 0], [0.5, 0.5], [0.75, 0]]},
+       "lines": {"kind": "strip", "width": 2.75, "stipple": {"factor": 256, "pattern": 61680}}},
+      {"mesh": {"kind": "vertices", "positions": [[0, 0], [0.5, 0.5]]}, "lines": {}},
+      {"mesh": {"kind": "sphere", "stacks": 4, "slices": 6}, "polygon_mode": {"mode": "line", "width": 2}},
+      {"mesh": {"kind": "torus"}, "polygon_mode": {"mode": "point", "size": 4}}]})"));
+  const Scene second = reloaded(first);
+  EXPECT_EQ(joined(differences(first, second)), "") << sceneText(first, first.file);
+  const auto changed = [&](auto&& change) {
+    Scene copy = first;
+    change(copy);
+    return joined(differences(first, copy));
+  };
+  EXPECT_EQ(changed([](Scene& s) { s.objects[0].point_size = 2; }), "objects[0].point_size");
+  EXPECT_EQ(changed([](Scene& s) { s.objects[1].lines->stipple.pattern = 1; }), "objects[1].lines.stipple");
+  EXPECT_EQ(changed([](Scene& s) { s.objects[2].lines->kind = ex01::LineKind::LineLoop; }), "objects[2].lines.kind");
+  EXPECT_EQ(changed([](Scene& s) { s.objects[4].polygon_mode_size = 1; }), "objects[4].polygon_mode");
+  EXPECT_EQ(changed([](Scene& s) { s.objects[0].mesh_spec.positions[0].x = 1; }), "objects[0].mesh.positions");
 }
 
 // Saved into another folder, a relative texture path becomes absolute and still loads.

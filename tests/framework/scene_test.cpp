@@ -550,6 +550,60 @@ TEST_F(SceneLoader, ReadsLooksAndRefusesWhatTheFrameworkCannotLightItself) {
   "objects": [{"mesh": {"kind": "sphere"}, "look": "clay"}]})", 1, 18, {"grades EX2.18 alone", "\"fog\""});
 }
 
+TEST_F(SceneLoader, ReadsPointsLinesAndPolygonModes) {
+  const Scene s = load(R"({"objects": [
+    {"mesh": {"kind": "vertices", "positions": [[1, 2], [3, 4, 5]]}, "points": {"size": 4}},
+    {"mesh": {"kind": "vertices", "positions": [[0, 0], [1, 1], [2, 0]]},
+     "lines": {"kind": "loop", "width": 3, "stipple": {"factor": 2, "pattern": "0x0F0F"}}},
+    {"mesh": {"kind": "vertices", "positions": [[0, 0], [1, 1]]}, "lines": {"stipple": {"pattern": 255}}},
+    {"mesh": {"kind": "sphere"}, "polygon_mode": {"mode": "point", "size": 3}}]})");
+  ASSERT_EQ(s.objects.size(), 4u);
+  EXPECT_EQ(s.objects[0].mesh.positions[1], Vec3(3, 4, 5));
+  EXPECT_EQ(s.objects[0].mesh.positions[0].z, 0.0f) << "[x, y] means z = 0";
+  EXPECT_EQ(*s.objects[0].point_size, 4.0f);
+  const ex01::LineStyle& loop = *s.objects[1].lines;
+  EXPECT_EQ(loop.kind, ex01::LineKind::LineLoop);
+  EXPECT_EQ(loop.width, 3.0f);
+  EXPECT_TRUE(loop.stippled);
+  EXPECT_EQ(loop.stipple.factor, 2);
+  EXPECT_EQ(loop.stipple.pattern, 0x0F0F);
+  EXPECT_EQ(s.objects[2].lines->kind, ex01::LineKind::Lines) << "GL_LINES by default";
+  EXPECT_EQ(s.objects[2].lines->stipple.pattern, 255);
+  EXPECT_EQ(s.objects[2].lines->stipple.factor, 1);
+  EXPECT_EQ(s.objects[3].polygon_mode, ex01::PolygonMode::Point);
+  EXPECT_EQ(s.objects[3].polygon_mode_size, 3.0f);
+  EXPECT_TRUE(usesPointsOrLines(s));
+  EXPECT_FALSE(usesPointsOrLines(load(R"({"objects": [{"mesh": {"kind": "cube"}}]})")));
+}
+
+TEST_F(SceneLoader, RefusesPointsAndLinesItCannotDrawOneWay) {
+  const std::string two = R"({"kind": "vertices", "positions": [[0, 0], [1, 1]]})";
+  const std::string start = "{\"objects\": [{\"mesh\": " + two + ",\n  ";
+  expectError(start + "\"points\": {\"size\": 2.5}}]}", 2, 22, {"halfway", "give 2.4 or 2.6"});
+  expectError(start + "\"lines\": {\"width\": 0}}]}", 2, 22, {"(0, 255]", "GL_INVALID_VALUE"});
+  expectError(start + "\"lines\": {\"width\": 300}}]}", 2, 22, {"(0, 255]"});
+  expectError(start + "\"lines\": {\"stipple\": {\"factor\": 0}}}]}", 2, 35, {"[1, 256]"});
+  expectError(start + "\"lines\": {\"stipple\": {\"pattern\": \"0x1FFFF\"}}}]}", 2, 36, {"16 bits", "\"0x0F0F\""});
+  expectError(start + "\"lines\": {\"kind\": \"strips\"}}]}", 2, 21, {"did you mean \"strip\""});
+  expectError("{\"objects\": [{\"mesh\": {\"kind\": \"vertices\", \"positions\": [[0, 0], [1, 1], [2, 2]]},\n"
+              "  \"lines\": {}}]}",
+              1, 23, {"3 positions", "even number"});
+  expectError("{\"objects\": [\n  {\"mesh\": " + two + "}]}", 2, 12, {"bare \"vertices\"", "\"points\""});
+  expectError("{\"objects\": [{\"mesh\": {\"kind\": \"cube\"},\n  \"points\": {}}]}", 2, 3,
+              {"\"vertices\"", "\"polygon_mode\""});
+  expectError(start + "\"points\": {}, \"polygon_mode\": {\"mode\": \"line\"}}]}", 2, 17, {"has none"});
+  expectError("{\"objects\": [{\"mesh\": {\"kind\": \"cube\"},\n  \"polygon_mode\": {\"mode\": \"point\", \"width\": 2}}]}",
+              2, 37, {"point mode has a \"size\""});
+  // The scene around them: unlit, no gouraud, nothing filled, one color.
+  expectError("{\"lights\": [{}],\n \"objects\": [{\"mesh\": " + two + ", \"points\": {}}]}", 1, 2,
+              {"unlit", "remove its \"lights\""});
+  expectError("{\"pipeline\": \"gouraud\", \"objects\": [{\"mesh\": " + two + ",\n  \"points\": {}}]}", 2, 3,
+              {"gouraud"});
+  expectError("{\"objects\": [{\"mesh\": " + two + ", \"points\": {}},\n  {\"mesh\": {\"kind\": \"cube\"}}]}", 2, 3,
+              {"filled mesh", "\"polygon_mode\""});
+  expectError(start + "\"points\": {}, \"colors\": [[1, 0, 0], [0, 1, 0]]}]}", 2, 17, {"one \"color\"", "\"colors\""});
+}
+
 TEST_F(SceneLoader, RejectsBadJsonSyntax) {
   expectError("{\n  \"title\": \"x\",\n  \"size\": [256, 256],\n}\n", 4, 1, {"invalid JSON", "comma"});
   expectError("{\n  \"title\": \"x\"\n  \"size\": [256, 256]\n}\n", 3, 3, {"invalid JSON"});
