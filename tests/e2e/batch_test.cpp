@@ -3,6 +3,7 @@
 // syntax error, a copy-the-solutions cheat, the hostile corpus), graded on
 // exercise 01's scenes and the unit tests to keep the test short.
 #include "cli_support.h"
+#include "shadelab/api/ex01_color.h"
 #include "exercise_sources.h"
 
 #include <signal.h>
@@ -14,9 +15,15 @@
 #include <chrono>
 #include <random>
 #include <set>
+#include <string_view>
 #include <thread>
 
 using namespace e2e;
+
+// Exercise 01's unit-tested (math-track) tasks, from its declaration list.
+#define SHADELAB_COUNT_MATH(tag, name, track) +(std::string_view(#track) == "Math" ? 1 : 0)
+constexpr int kEx01MathTasks = 0 SHADELAB_EX01_FUNCTIONS(SHADELAB_COUNT_MATH);
+#undef SHADELAB_COUNT_MATH
 
 namespace {
 
@@ -410,7 +417,7 @@ TEST(Batch, TheCompilerAndTheUnitTestsSeeOnlyTheSubmission) {
       ++ex01_groups;
       EXPECT_EQ(g["points"], 0) << g.dump();
     }
-  EXPECT_EQ(ex01_groups, 4) << forged["unit_tests"].dump();
+  EXPECT_EQ(ex01_groups, kEx01MathTasks) << forged["unit_tests"].dump();  // one group per math task
   for (const char* d : {"/tmp", "/var/tmp", "/dev/shm", "/root"})
     EXPECT_FALSE(fs::exists(fs::path(d) / marker)) << d << ": written by the forger";
   EXPECT_EQ(sandboxUsersFiles(), leaks_before) << "files of the sandboxes' users in shared folders";
