@@ -95,13 +95,13 @@ Color4 interpolateSmooth(const Color4& c0, const Color4& c1, const Color4& c2, c
 
 void drawPoints(const Mesh& mesh, float size) {
   glPointSize(size);
-  glBegin(GL_POINTS);
+  glBegin(mistake("PointsBeganAsLines") ? GL_LINES : GL_POINTS);  // copied from drawLines
   for (const Vec3& p : mesh.positions) glVertex3f(p.x, p.y, p.z);
   glEnd();
 }
 
 void drawLines(const Mesh& mesh, const LineStyle& style) {
-  glLineWidth(style.width);
+  if (!mistake("LineWidthNotSet")) glLineWidth(style.width);
   if (style.stippled) {
     glEnable(GL_LINE_STIPPLE);
     glLineStipple(style.stipple.factor, style.stipple.pattern);
@@ -117,8 +117,9 @@ void drawLines(const Mesh& mesh, const LineStyle& style) {
 }
 
 void setPolygonMode(PolygonMode mode) {
-  glPolygonMode(GL_FRONT_AND_BACK, mode == PolygonMode::Line    ? GL_LINE
-                                   : mode == PolygonMode::Point ? GL_POINT
+  const bool swapped = mistake("PolygonModeLineAndPointSwapped");
+  glPolygonMode(GL_FRONT_AND_BACK, mode == PolygonMode::Line    ? (swapped ? GL_POINT : GL_LINE)
+                                   : mode == PolygonMode::Point ? (swapped ? GL_LINE : GL_POINT)
                                                                 : GL_FILL);
 }
 
@@ -140,18 +141,21 @@ int blockStart(float c, int w) {
 PixelRect pointSquare(const Vec2& window, float size) {
   const int w = pointWidth(size);
   const int x0 = blockStart(window.x, w), y0 = blockStart(window.y, w);
+  if (mistake("PointSquareInclusiveEnd")) return {x0, y0, x0 + w - 1, y0 + w - 1};  // x1 read as the last pixel
   return {x0, y0, x0 + w, y0 + w};
 }
 
 bool stippleDraws(const LineStipple& stipple, int counter) {
   int bit = (counter / stipple.factor) % 16;
   if (mistake("StippleBitsReversed")) bit = 15 - bit;  // read from the pattern's top bit, as it is written
+  if (mistake("StippleBitNotShifted")) return (stipple.pattern & bit) != 0;  // the bit's number used as its mask
   return (stipple.pattern >> bit) & 1u;
 }
 
 PixelSpan wideLineSpan(float minor, float width) {
   const int w = lineWidth(width);
   if (mistake("WideLineSpanAboveTheLine")) return {static_cast<int>(std::floor(minor)), w};
+  if (mistake("WideLineEvenWidthCentredAsOdd")) return {static_cast<int>(std::floor(minor)) - (w - 1) / 2, w};
   return {static_cast<int>(std::floor(minor - 0.5f * static_cast<float>(w - 1))), w};
 }
 

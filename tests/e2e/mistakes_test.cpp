@@ -276,6 +276,49 @@ TEST(Mistakes, StippleNeverDisabledFailsOnlyGlScenesWithASolidLineAfterAStippled
   });
 }
 
+TEST(Mistakes, PointSquareInclusiveEndFailsOnlyCppScenesWithPoints) {
+  expectFailsExactlyWhere("PointSquareInclusiveEnd", [](const shadelab::Scene& s) {
+    return pointsOrLinesIn(s, shadelab::Pipeline::Phong, [](const shadelab::Object& o) {
+      return o.point_size || o.polygon_mode == shadelab::ex01::PolygonMode::Point;
+    });
+  });
+}
+
+TEST(Mistakes, StippleBitNotShiftedFailsOnlyCppStippledScenes) {
+  expectFailsExactlyWhere("StippleBitNotShifted", [](const shadelab::Scene& s) {
+    return pointsOrLinesIn(s, shadelab::Pipeline::Phong, [](const shadelab::Object& o) { return o.lines && o.lines->stippled; });
+  });
+}
+
+TEST(Mistakes, WideLineEvenWidthCentredAsOddFailsOnlyCppScenesWithEvenWidths) {
+  expectFailsExactlyWhere("WideLineEvenWidthCentredAsOdd", [](const shadelab::Scene& s) {
+    const auto even = [](float width) { return width >= 1.5f && static_cast<int>(std::floor(width + 0.5f)) % 2 == 0; };
+    return pointsOrLinesIn(s, shadelab::Pipeline::Phong, [&](const shadelab::Object& o) {
+      return (o.lines && even(o.lines->width)) ||
+             (o.polygon_mode == shadelab::ex01::PolygonMode::Line && even(o.polygon_mode_size));
+    });
+  });
+}
+
+TEST(Mistakes, PointsBeganAsLinesFailsOnlyGlScenesWithPoints) {
+  expectFailsExactlyWhere("PointsBeganAsLines", [](const shadelab::Scene& s) {
+    return pointsOrLinesIn(s, shadelab::Pipeline::Gl, [](const shadelab::Object& o) { return o.point_size.has_value(); });
+  });
+}
+
+TEST(Mistakes, LineWidthNotSetFailsOnlyGlScenesWithWideLines) {
+  expectFailsExactlyWhere("LineWidthNotSet", [](const shadelab::Scene& s) {
+    return pointsOrLinesIn(s, shadelab::Pipeline::Gl, [](const shadelab::Object& o) { return o.lines && o.lines->width >= 1.5f; });
+  });
+}
+
+TEST(Mistakes, PolygonModeLineAndPointSwappedFailsOnlyGlPolygonModeScenes) {
+  expectFailsExactlyWhere("PolygonModeLineAndPointSwapped", [](const shadelab::Scene& s) {
+    return pointsOrLinesIn(s, shadelab::Pipeline::Gl,
+                           [](const shadelab::Object& o) { return o.polygon_mode != shadelab::ex01::PolygonMode::Fill; });
+  });
+}
+
 TEST(Mistakes, FlippedVFailsOnlyCppTexturedScenes) {
   expectFailsExactlyWhere("FlippedV", [](const shadelab::Scene& s) {
     return samplesInCpp(s, [](const auto&) { return true; });

@@ -84,14 +84,15 @@ GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(Ex01PointsLinesOracle);
 
 namespace {
 
-// One object of random lines in a 64 x 64 window whose coordinates are pixels.
-Scene randomLines(std::mt19937& rng, ex01::LineKind kind, float width, bool stippled) {
+// One object of random lines in a 64 x 64 window whose coordinates are pixels,
+// their vertices in [lo, hi]^2 (beyond the window: clipped).
+Scene randomLines(std::mt19937& rng, ex01::LineKind kind, float width, bool stippled, float lo = 4, float hi = 60) {
   Scene s;
   s.name = "random_lines";
   s.exercise = "01_color";
   s.width = s.height = 64;
   s.camera.left = 0, s.camera.right = 64, s.camera.bottom = 0, s.camera.top = 64;
-  std::uniform_real_distribution<float> at(4, 60);
+  std::uniform_real_distribution<float> at(lo, hi);
   std::uniform_int_distribution<int> pattern(0, 0xFFFF), factor(1, 4);
   Object o;
   o.mesh_spec.kind = MeshSpec::Kind::Vertices;
@@ -136,4 +137,29 @@ TEST(Ex01PointsLinesOracleRandom, RandomLinesAgreeWithMesaButForAFewEnds) {
         EXPECT_GE(exact, objects * 3 / 4) << "width " << width << (stippled ? " stippled" : "");
         EXPECT_LE(double(differing), 0.01 * double(covered)) << "width " << width << (stippled ? " stippled" : "");
       }
+}
+
+// Lines that leave the window: both rasterisers clip them to the view volume
+// first (the framework in clip coordinates, Liang-Barsky), so their pixels
+// inside agree as well as those of lines inside it. Measured when written
+// (strips, every other one stippled): 38-40 of 40 exact, at most 4 of 12,249
+// pixels differing; bounded as above.
+TEST(Ex01PointsLinesOracleRandom, ClippedLinesAgreeWithMesaButForAFewEnds) {
+  if (!oracle::fs::exists(oracle::solutionsModule())) GTEST_SKIP() << "no solutions module";
+  std::mt19937 rng(23);
+  for (const float width : {1.0f, 3.0f, 6.0f}) {
+    int exact = 0, objects = 0;
+    std::size_t differing = 0, covered = 0;
+    for (int t = 0; t < 40; ++t) {
+      const Scene s = randomLines(rng, ex01::LineKind::LineStrip, width, t % 2 == 1, -40, 104);
+      const Renders r = renderBoth(s);
+      const std::size_t d = differingPixels(r.phong, r.gl);
+      exact += d == 0, ++objects, differing += d;
+      covered += coveredPixels(r.gl, s.background);
+    }
+    std::printf("clipped strips width %g: %d/%d exact, %zu of %zu pixels differ\n", width, exact, objects, differing,
+                covered);
+    EXPECT_GE(exact, objects * 3 / 4) << "width " << width;
+    EXPECT_LE(double(differing), 0.01 * double(covered)) << "width " << width;
+  }
 }
