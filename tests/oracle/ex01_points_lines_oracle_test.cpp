@@ -28,17 +28,6 @@ std::size_t differingPixels(const Image& a, const Image& b) {
   return n;
 }
 
-// Pixels Mesa drew something on (not the scene's background, on the 8-bit grid).
-std::size_t coveredPixels(const Image& gl, const Color4& background) {
-  std::size_t n = 0;
-  for (std::size_t i = 0; i + 3 < gl.pixels.size(); i += 4) {
-    bool differs = false;
-    for (int c = 0; c < 3; ++c) differs |= toUnorm8(gl.pixels[i + c]) != toUnorm8(background[c]);
-    n += differs;
-  }
-  return n;
-}
-
 struct Renders {
   Image phong, gl;
 };
@@ -65,7 +54,7 @@ class Ex01PointsLinesOracle : public testing::TestWithParam<oracle::fs::path> {}
 TEST_P(Ex01PointsLinesOracle, MatchesMesaPointsExactlyLinesButForTheirEnds) {
   const Scene scene = loadScene(GetParam());
   const Renders r = renderBoth(scene);
-  const std::size_t covered = coveredPixels(r.gl, scene.background);
+  const std::size_t covered = oracle::difference(r.phong, r.gl, scene.background).covered;
   const std::size_t differing = differingPixels(r.phong, r.gl);
   std::printf("oracle %s: %zu of %zu covered pixels differ\n", scene.id().c_str(), differing, covered);
   ASSERT_GT(covered, 100u) << scene.id() << ": the scene must actually draw something";
@@ -129,7 +118,7 @@ TEST(Ex01PointsLinesOracleRandom, RandomLinesAgreeWithMesaButForAFewEnds) {
           const Renders r = renderBoth(s);
           const std::size_t d = differingPixels(r.phong, r.gl);
           exact += d == 0, ++objects, differing += d;
-          covered += coveredPixels(r.gl, s.background);
+          covered += oracle::difference(r.phong, r.gl, s.background).covered;
         }
         std::printf("random %s%s width %g: %d/%d exact, %zu of %zu pixels differ\n",
                     kind == ex01::LineKind::Lines ? "lines" : "strips", stippled ? " stippled" : "", width, exact,
@@ -155,7 +144,7 @@ TEST(Ex01PointsLinesOracleRandom, ClippedLinesAgreeWithMesaButForAFewEnds) {
       const Renders r = renderBoth(s);
       const std::size_t d = differingPixels(r.phong, r.gl);
       exact += d == 0, ++objects, differing += d;
-      covered += coveredPixels(r.gl, s.background);
+      covered += oracle::difference(r.phong, r.gl, s.background).covered;
     }
     std::printf("clipped strips width %g: %d/%d exact, %zu of %zu pixels differ\n", width, exact, objects, differing,
                 covered);

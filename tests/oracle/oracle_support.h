@@ -44,7 +44,7 @@ inline std::string testName(const fs::path& scene_file) {
 struct Difference {
   int max = 0;          // 8-bit steps
   int x = 0, y = 0, channel = 0;
-  std::size_t covered = 0;  // pixels that differ from the background in `b`
+  std::size_t covered = 0;  // pixels that differ from the background in `b`, on the 8-bit grid
 };
 
 // The scene's stored acceptance envelope (docs/grading.md, "Envelopes"), or an
@@ -72,8 +72,12 @@ inline Difference difference(const shadelab::Image& a, const shadelab::Image& b,
       d.channel = static_cast<int>(i % 4);
     }
     if (i % 4 == 0) {
+      // On the grid the framebuffer stores: a gl render's background is the
+      // clear color rounded to 8 bits, which a float comparison never matches.
       const float* p = &b.pixels[i];
-      d.covered += p[0] != background.r || p[1] != background.g || p[2] != background.b;
+      bool drawn = false;
+      for (int c = 0; c < 3; ++c) drawn |= shadelab::toUnorm8(p[c]) != shadelab::toUnorm8(background[c]);
+      d.covered += drawn;
     }
   }
   return d;
